@@ -1,0 +1,31 @@
+// The subcommands of `ics`: each registers its options and its action on the CLI11 app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace ics::apps {
+
+/// A failure that is the user's input: printed as one line, exit status 2.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// Each subcommand sets `action`; its return value is the exit status.
+void add_kernel_commands(CLI::App& app, std::function<int()>& action);
+
+/// Parses "DX,DY" (or "X,Y,THETA" with n = 3) into doubles; UsageError on bad text.
+std::vector<double> parse_tuple(const std::string& text, size_t n, const std::string& what);
+
+/// Writes text to a file, creating parent folders; UsageError naming the path on failure.
+void write_text(const std::string& path, const std::string& text);
+/// Creates a folder (and parents); UsageError when it cannot.
+void make_dir(const std::string& dir);
+
+}  // namespace ics::apps
+
+namespace ics::apps {
+/// MaxICS table of the paper's grasp and its two pictures (the demo before planning).
+int run_kernel_demo(double radius, const std::string& out_dir, bool as_json);
+}  // namespace ics::apps

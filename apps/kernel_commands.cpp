@@ -1,0 +1,234 @@
+// `ics maxics`, `ics curves`, `ics show` and the kernel part of `ics demo`.
+#include <sys/stat.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "ics/io/error.hpp"
+#include "ics/io/scene_io.hpp"
+#include "ics/kernel/max_ics.hpp"
+#include "pictures.hpp"
+
+namespace ics::apps {
+namespace k = ics::kernel;
+using json = nlohmann::ordered_json;
+
+std::vector<double> parse_tuple(const std::string& text, size_t n, const std::string& what) {
+  std::vector<double> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    const std::string part = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    out.push_back(io::parse_number(part, what).value);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  if (out.size() != n)
+    throw UsageError(what + ": expected " + std::to_string(n) + " comma-separated numbers, got \"" + text + "\"");
+  return out;
+}
+
+void make_dir(const std::string& dir) {
+  std::string cur;
+  for (size_t i = 0; i <= dir.size(); ++i) {
+    if (i == dir.size() || dir[i] == '/') {
+      if (!cur.empty()) {
+        struct stat st {};
+        if (stat(cur.c_str(), &st) != 0) {
+          if (mkdir(cur.c_str(), 0755) != 0) throw UsageError("cannot create folder '" + cur + "'");
+        } else if (!S_ISDIR(st.st_mode)) {
+          throw UsageError("'" + cur + "' exists and is not a folder");
+        }
+      }
+    }
+    if (i < dir.size()) cur += dir[i];
+  }
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  const size_t slash = path.rfind('/');
+  if (slash != std::string::npos && slash > 0) make_dir(path.substr(0, slash));
+  std::ofstream out(path);
+  if (!out) throw UsageError("cannot write '" + path + "'");
+  out << text;
+  if (!out) throw UsageError("cannot write '" + path + "'");
+}
+
+namespace {
+
+k::Scene load_kernel_scene(const std::string& path, double tolerance) {
+  const io::SceneSpec spec = io::load_scene(path);
+  k::Scene s = io::to_kernel(spec);
+  if (auto e = k::validate_scene(s, tolerance)) throw io::InputError(e->field, e->message);
+  return s;
+}
+
+json event_json(const k::Scene& s, const k::MaxIcsResult& r) {
+  json e;
+  e["kind"] = r.event.kind == k::CageEvent::Kind::Crossing ? "crossing" : "immobilized";
+  e["source"] = r.event.source;
+  if (r.event.kind == k::CageEvent::Kind::Crossing) {
+    e["pair"] = {r.event.condition.i, r.event.condition.j};
+    e["edge"] = s.contact_edges[r.event.condition.i];
+    e["edge_end"] = r.event.condition.end;
+    e["vertex"] = (s.contact_edges[r.event.condition.i] + r.event.condition.end) % s.polygon.size();
+  }
+  e["theta"] = r.event.theta;
+  e["delta"] = r.event.delta;
+  return e;
+}
+
+std::string describe_event(const k::Scene& s, const k::MaxIcsResult& r) {
+  char b[256];
+  if (r.event.kind == k::CageEvent::Kind::Immobilized) {
+    std::snprintf(b, sizeof b, "the object is immobilized at delta = %.10g (theta = %.10g)", r.event.delta,
+                  r.event.theta);
+  } else {
+    const auto& c = r.event.condition;
+    std::snprintf(b, sizeof b,
+                  "line of disc %d leaves edge %d of disc %d past vertex %zu at theta = %.10g rad (%s event)", c.j,
+                  s.contact_edges[c.i], c.i, (s.contact_edges[c.i] + c.end) % s.polygon.size(), r.event.theta,
+                  r.event.source.c_str());
+  }
+  return b;
+}
+
+k::MaxIcsResult checked_max_ics(const k::Scene& s, int disc, const k::Vec2& dir, double tol) {
+  k::KernelOptions opt;
+  opt.overlap_tolerance = tol;
+  k::MaxIcsResult r = k::max_ics(s, disc, dir, opt);
+  if (r.status != k::MaxIcsStatus::Ok) throw UsageError(std::string(k::to_string(r.status)) + ": " + r.message);
+  return r;
+}
+
+int run_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, double tol) {
+  const k::Scene s = load_kernel_scene(path, tol);
+  const auto d = parse_tuple(dir_text, 2, "--dir");
+  const k::Vec2 dir(d[0], d[1]);
+  const k::MaxIcsResult r = checked_max_ics(s, disc, dir, tol);
+  if (as_json) {
+    json j;
+    j["max_ics"] = r.max_ics;
+    j["event"] = event_json(s, r);
+    j["disc"] = disc;
+    j["dir"] = {dir.normalized().x(), dir.normalized().y()};
+    j["snapped_start"] = r.snapped_start;
+    j["start_gap"] = r.start_gap;
+    j["arithmetic"] = "double";
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("MaxICS = %.12g\n", r.max_ics);
+    std::printf("event: %s\n", describe_event(s, r).c_str());
+    if (r.snapped_start)
+      std::printf("note: the discs overlap the object by %.3g (within tolerance): treated as immobilizing\n",
+                  -r.start_gap);
+  }
+  return 0;
+}
+
+int run_curves(const std::string& path, int disc, const std::string& dir_text, const std::string& out, double tol) {
+  const k::Scene s = load_kernel_scene(path, tol);
+  const auto d = parse_tuple(dir_text, 2, "--dir");
+  const k::Vec2 dir(d[0], d[1]);
+  const k::MaxIcsResult r = checked_max_ics(s, disc, dir, tol);
+  write_text(out, curves_picture(s, disc, dir, r).str());
+  std::printf("wrote %s (MaxICS = %.12g)\n", out.c_str(), r.max_ics);
+  return 0;
+}
+
+int run_show(const std::string& path, const std::string& out, double tol) {
+  const k::Scene s = load_kernel_scene(path, tol);
+  write_text(out, scene_picture(s, path).str());
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int run_kernel_demo(double radius, const std::string& out_dir, bool as_json) {
+  const k::Scene s = k::paper_triangle_scene(radius);
+  make_dir(out_dir);
+  json rows = json::array();
+  if (!as_json) {
+    std::printf("Paper grasp: unit equilateral triangle, contacts at edge midpoints, r = %g\n", radius);
+    std::printf("%-6s %-28s %-14s %s\n", "disc", "direction", "MaxICS", "event");
+  }
+  for (int i = 0; i < 3; ++i) {
+    const k::Vec2 n = k::inward_normal(s.polygon, s.contact_edges[i]);
+    std::vector<std::pair<std::string, k::Vec2>> dirs = {{"outward normal of own edge", -n}};
+    for (int j = 0; j < 3; ++j)
+      if (j != i) dirs.push_back({"inward normal of disc " + std::to_string(j), k::inward_normal(s.polygon, j)});
+    for (const auto& [name, dir] : dirs) {
+      const k::MaxIcsResult r = k::max_ics(s, i, dir);
+      json row{{"disc", i}, {"direction", name}, {"dir", {dir.x(), dir.y()}}};
+      if (r.status == k::MaxIcsStatus::Ok) {
+        row["max_ics"] = r.max_ics;
+        row["event"] = event_json(s, r);
+      } else {
+        row["max_ics"] = nullptr;
+        row["status"] = k::to_string(r.status);
+      }
+      rows.push_back(row);
+      if (!as_json)
+        std::printf("%-6d %-28s %-14s %s\n", i, name.c_str(),
+                    r.status == k::MaxIcsStatus::Ok ? std::to_string(r.max_ics).c_str() : "-",
+                    r.status == k::MaxIcsStatus::Ok ? describe_event(s, r).c_str() : k::to_string(r.status));
+    }
+  }
+  const k::Vec2 dir0 = -k::inward_normal(s.polygon, 0);
+  const k::MaxIcsResult r0 = k::max_ics(s, 0, dir0);
+  write_text(out_dir + "/scene.svg", scene_picture(s, "Paper grasp: contacts at edge midpoints").str());
+  write_text(out_dir + "/curves.svg", curves_picture(s, 0, dir0, r0).str());
+  if (as_json) {
+    std::cout << json{{"maxics", rows}, {"scene_svg", out_dir + "/scene.svg"}, {"curves_svg", out_dir + "/curves.svg"}}
+                     .dump(2)
+              << "\n";
+  } else {
+    std::printf("wrote %s/scene.svg and %s/curves.svg\n", out_dir.c_str(), out_dir.c_str());
+  }
+  return 0;
+}
+
+void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
+  struct Opts {
+    std::string scene, dir, out = "curves.svg", demo_out = "demo-out";
+    int disc = 0;
+    bool json = false;
+    double tol = k::kDefaultOverlapTolerance, radius = 0.0;
+  };
+  auto o = std::make_shared<Opts>();
+
+  auto* mx = app.add_subcommand("maxics", "largest safe travel of one disc along a direction (MaxICS)");
+  mx->add_option("scene", o->scene, "scene file")->required();
+  mx->add_option("--disc", o->disc, "moving disc 0, 1 or 2")->required();
+  mx->add_option("--dir", o->dir, "direction DX,DY (normalised)")->required();
+  mx->add_flag("--json", o->json, "print one JSON object");
+  mx->add_option("--tolerance", o->tol, "overlap tolerance relative to the polygon's diameter (default 1e-9)");
+  mx->callback([o, &action] { action = [o] { return run_maxics(o->scene, o->disc, o->dir, o->json, o->tol); }; });
+
+  auto* cv = app.add_subcommand("curves", "plot the contact and critical curves in (theta, delta)");
+  cv->add_option("scene", o->scene, "scene file")->required();
+  cv->add_option("--disc", o->disc, "moving disc 0, 1 or 2")->required();
+  cv->add_option("--dir", o->dir, "direction DX,DY")->required();
+  cv->add_option("--svg", o->out, "output SVG file")->required();
+  cv->add_option("--tolerance", o->tol, "overlap tolerance relative to the polygon's diameter");
+  cv->callback([o, &action] { action = [o] { return run_curves(o->scene, o->disc, o->dir, o->out, o->tol); }; });
+
+  auto* sh = app.add_subcommand("show", "draw the polygon, discs, contact edges and normals");
+  sh->add_option("scene", o->scene, "scene file")->required();
+  sh->add_option("--svg", o->out, "output SVG file")->required();
+  sh->add_option("--tolerance", o->tol, "overlap tolerance relative to the polygon's diameter");
+  sh->callback([o, &action] { action = [o] { return run_show(o->scene, o->out, o->tol); }; });
+
+  auto* dm = app.add_subcommand("demo", "the paper's experiment on the unit equilateral triangle");
+  dm->add_option("--out", o->demo_out, "output folder (default demo-out)");
+  dm->add_option("--radius", o->radius, "disc radius (default 0)")->check(CLI::NonNegativeNumber);
+  dm->add_flag("--json", o->json, "print one JSON object");
+  dm->callback([o, &action] { action = [o] { return run_kernel_demo(o->radius, o->demo_out, o->json); }; });
+}
+
+}  // namespace ics::apps

@@ -1,0 +1,20 @@
+// Pictures of scenes and of the (theta, delta) plane: the paper's Figures 2(e), 3 and 8.
+#pragma once
+
+#include <string>
+
+#include "ics/kernel/max_ics.hpp"
+#include "svg.hpp"
+
+namespace ics::apps {
+
+/// Draws the polygon at its pose, the discs, the contact edges and the inward normals.
+void draw_scene(Svg& svg, const kernel::Scene& scene, const std::string& caption);
+/// A picture sized to the scene.
+Svg scene_picture(const kernel::Scene& scene, const std::string& caption, double extra_margin = 0.0);
+
+/// The contact curve and the twelve critical curves for disc k moving along dir, with the
+/// physical branch, the minimum and the critical event marked.
+Svg curves_picture(const kernel::Scene& scene, int k, const kernel::Vec2& dir, const kernel::MaxIcsResult& result);
+
+}  // namespace ics::apps

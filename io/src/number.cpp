@@ -1,0 +1,74 @@
+// Exact-text numbers: syntax check of decimals and rationals, conversion to double.
+#include "ics/io/number.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "ics/io/error.hpp"
+
+namespace ics::io {
+namespace {
+
+/// Checks [-+]?digits[.digits]?([eE][-+]?digits)? with at least one digit in the mantissa.
+bool is_decimal(const std::string& s, std::string* why) {
+  size_t i = 0;
+  if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+  size_t mant = 0;
+  while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++mant;
+  if (i < s.size() && s[i] == '.') {
+    ++i;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++mant;
+  }
+  if (mant == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '-' || s[i] == '+')) ++i;
+    size_t start = i, exp_digits = 0;
+    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++exp_digits;
+    if (exp_digits == 0) return false;
+    if (exp_digits > 4 || std::atoi(s.c_str() + start) > 400) {
+      *why = "exponent too large (limit 400)";
+      return false;
+    }
+  }
+  return i == s.size();
+}
+
+}  // namespace
+
+Number parse_number(const std::string& text, const std::string& field, size_t max_chars) {
+  if (text.size() > max_chars)
+    throw InputError(field, "number has " + std::to_string(text.size()) + " characters (limit " +
+                                std::to_string(max_chars) + ")");
+  std::string why;
+  const size_t slash = text.find('/');
+  Number n;
+  n.text = text;
+  if (slash == std::string::npos) {
+    if (!is_decimal(text, &why))
+      throw InputError(field, why.empty() ? "not a number: \"" + text.substr(0, 40) + "\"" : why);
+    n.value = std::strtod(text.c_str(), nullptr);
+  } else {
+    const std::string p = text.substr(0, slash), q = text.substr(slash + 1);
+    if (!is_decimal(p, &why) || !is_decimal(q, &why))
+      throw InputError(field, why.empty() ? "not a rational p/q: \"" + text.substr(0, 40) + "\"" : why);
+    const double num = std::strtod(p.c_str(), nullptr), den = std::strtod(q.c_str(), nullptr);
+    bool zero = true;
+    for (char c : q.substr(0, q.find_first_of("eE")))
+      if (c >= '1' && c <= '9') zero = false;
+    if (zero) throw InputError(field, "zero denominator in \"" + text.substr(0, 40) + "\"");
+    n.value = num / den;
+  }
+  if (!std::isfinite(n.value)) throw InputError(field, "number out of double range: \"" + text.substr(0, 40) + "\"");
+  return n;
+}
+
+std::string format_double(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace ics::io

@@ -1,0 +1,10 @@
+# ics::kernel: floating-point cage geometry (Eigen only).
+add_library(ics_kernel
+  src/harmonic.cpp
+  src/polynomial.cpp
+  src/scene.cpp
+  src/cage.cpp
+  src/max_ics.cpp)
+add_library(ics::kernel ALIAS ics_kernel)
+target_include_directories(ics_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(ics_kernel PUBLIC Eigen3::Eigen)

@@ -1,0 +1,160 @@
+// Closed forms for first and second harmonics: roots, arcs where they are non-negative, minima.
+#include "ics/kernel/harmonic.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "ics/kernel/polynomial.hpp"
+
+namespace ics::kernel {
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+}
+
+double Harmonic::operator()(double theta) const { return c0 + cc * std::cos(theta) + cs * std::sin(theta); }
+double Harmonic::amplitude() const { return std::hypot(cc, cs); }
+double Harmonic::argmax() const { return std::atan2(cs, cc); }
+double Harmonic::argmin() const { return wrap_angle(std::atan2(cs, cc) + kPi); }
+
+double Harmonic2::operator()(double t) const {
+  return c0 + c1 * std::cos(t) + s1 * std::sin(t) + c2 * std::cos(2 * t) + s2 * std::sin(2 * t);
+}
+double Harmonic2::derivative(double t) const {
+  return -c1 * std::sin(t) + s1 * std::cos(t) - 2 * c2 * std::sin(2 * t) + 2 * s2 * std::cos(2 * t);
+}
+
+Harmonic2 product(const Harmonic& p, const Harmonic& q) {
+  Harmonic2 r;
+  r.c0 = p.c0 * q.c0 + 0.5 * (p.cc * q.cc + p.cs * q.cs);
+  r.c1 = p.c0 * q.cc + p.cc * q.c0;
+  r.s1 = p.c0 * q.cs + p.cs * q.c0;
+  r.c2 = 0.5 * (p.cc * q.cc - p.cs * q.cs);
+  r.s2 = 0.5 * (p.cc * q.cs + p.cs * q.cc);
+  return r;
+}
+
+double wrap_angle(double theta) {
+  double r = std::fmod(theta + kPi, 2 * kPi);
+  if (r < 0) r += 2 * kPi;
+  return r - kPi;
+}
+
+std::vector<double> roots(const Harmonic& h) {
+  const double amp = h.amplitude();
+  if (amp == 0.0) return {};
+  const double ratio = -h.c0 / amp;
+  if (ratio > 1.0 || ratio < -1.0) return {};
+  const double phi = std::atan2(h.cs, h.cc);
+  const double w = std::acos(ratio);
+  if (w == 0.0) return {wrap_angle(phi)};
+  return {wrap_angle(phi - w), wrap_angle(phi + w)};
+}
+
+std::vector<double> roots(const Harmonic2& h) {
+  const double scale = std::max({std::abs(h.c0), std::abs(h.c1), std::abs(h.s1), std::abs(h.c2), std::abs(h.s2)});
+  if (scale == 0.0) return {};
+  // The substitution t = tan((theta - phi)/2) loses the root theta = phi + pi; pick phi where
+  // |h(phi + pi)| is largest among a few shifts so that no root sits near t = infinity.
+  double phi = 0.0, best = -1.0;
+  for (int s = 0; s < 8; ++s) {
+    const double cand = s * kPi / 4;
+    const double v = std::abs(h(cand + kPi));
+    if (v > best) {
+      best = v;
+      phi = cand;
+    }
+  }
+  // Rewrite h(phi + psi) in psi.
+  const double cp = std::cos(phi), sp = std::sin(phi), c2p = std::cos(2 * phi), s2p = std::sin(2 * phi);
+  const double C1 = h.c1 * cp + h.s1 * sp, S1 = h.s1 * cp - h.c1 * sp;
+  const double C2 = h.c2 * c2p + h.s2 * s2p, S2 = h.s2 * c2p - h.c2 * s2p;
+  // (1 + t^2)^2 h = quartic in t.
+  const std::vector<double> quartic = {h.c0 + C1 + C2, 2 * S1 + 4 * S2, 2 * h.c0 - 6 * C2, 2 * S1 - 4 * S2,
+                                       h.c0 - C1 + C2};
+  std::vector<double> out;
+  for (double t : real_roots(quartic)) {
+    double theta = phi + 2 * std::atan(t);
+    for (int it = 0; it < 3; ++it) {
+      const double d = h.derivative(theta);
+      if (d == 0.0) break;
+      const double step = h(theta) / d;
+      if (std::abs(step) > 1e-3) break;  // Newton only polishes; it must not jump to another root
+      theta -= step;
+    }
+    out.push_back(wrap_angle(theta));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::vector<double> extremum_zero_deltas(const LinearHarmonic& h) {
+  const Harmonic& a = h.a;
+  const Harmonic& b = h.b;
+  const double q2 = b.cc * b.cc + b.cs * b.cs - b.c0 * b.c0;
+  const double q1 = 2 * (a.cc * b.cc + a.cs * b.cs - a.c0 * b.c0);
+  const double q0 = a.cc * a.cc + a.cs * a.cs - a.c0 * a.c0;
+  return real_roots({q0, q1, q2});
+}
+
+bool Arc::contains(double theta) const {
+  switch (kind) {
+    case Kind::Empty: return false;
+    case Kind::Full: return true;
+    default: return std::abs(wrap_angle(theta - centre)) <= half_width;
+  }
+}
+
+Arc nonnegative_arc(const Harmonic& h) {
+  Arc arc;
+  const double amp = h.amplitude();
+  if (h.c0 >= amp) {
+    arc.kind = Arc::Kind::Full;
+    arc.half_width = kPi;
+    return arc;
+  }
+  if (h.c0 < -amp) return arc;  // empty
+  arc.centre = std::atan2(h.cs, h.cc);
+  arc.half_width = std::acos(std::clamp(-h.c0 / amp, -1.0, 1.0));
+  arc.kind = arc.half_width == 0.0 ? Arc::Kind::Point : Arc::Kind::Proper;
+  return arc;
+}
+
+double min_on_arc(const Harmonic& h, const Arc& arc, double* argmin) {
+  double best_theta = arc.centre;
+  double best = 0.0;
+  switch (arc.kind) {
+    case Arc::Kind::Empty:
+    case Arc::Kind::Point:
+      best = h(arc.centre);
+      break;
+    case Arc::Kind::Full:
+      best_theta = h.argmin();
+      best = h.min_value();
+      break;
+    case Arc::Kind::Proper: {
+      const double lo = arc.lo(), hi = arc.hi();
+      const double vlo = h(lo), vhi = h(hi);
+      best = vlo;
+      best_theta = lo;
+      if (vhi < best) {
+        best = vhi;
+        best_theta = hi;
+      }
+      if (h.amplitude() > 0.0) {
+        const double m = h.argmin();
+        if (arc.contains(m)) {
+          const double vm = h.min_value();
+          if (vm < best) {
+            best = vm;
+            best_theta = m;
+          }
+        }
+      }
+      break;
+    }
+  }
+  if (argmin) *argmin = wrap_angle(best_theta);
+  return best;
+}
+
+}  // namespace ics::kernel

@@ -1,0 +1,208 @@
+// MaxICS in closed form: candidate critical events (paper 3.5), then one enclosure test per cell.
+#include "ics/kernel/max_ics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ics::kernel {
+
+const char* to_string(MaxIcsStatus s) {
+  switch (s) {
+    case MaxIcsStatus::Ok: return "ok";
+    case MaxIcsStatus::InvalidInput: return "invalid input";
+    case MaxIcsStatus::NotSpanning: return "normals do not positively span";
+    case MaxIcsStatus::Overlap: return "discs overlap the object";
+    case MaxIcsStatus::NotCaged: return "not caged";
+    case MaxIcsStatus::ClosesGrasp: return "direction closes the grasp";
+  }
+  return "?";
+}
+
+namespace {
+
+struct Candidate {
+  double delta;
+  CageEvent event;
+};
+
+/// Candidate deltas at which the set of violated conditions on the feasible region can change.
+/// Between two consecutive candidates one enclosure test decides the whole cell.
+std::vector<Candidate> candidate_events(const CageFamily& fam) {
+  std::vector<Candidate> out;
+  const int k = fam.moving;
+  auto on_contact_curve = [&](double theta, int c, const char* source) {
+    const double b = fam.psi.b(theta);
+    if (b == 0.0) return;  // an asymptote: never on the contact curve
+    const double delta = -fam.psi.a(theta) / b;
+    CageEvent ev;
+    ev.source = source;
+    ev.condition = fam.condition[c];
+    ev.theta = theta;
+    ev.delta = delta;
+    out.push_back({delta, ev});
+  };
+  bool quartic_done[2] = {false, false};
+  for (int c = 0; c < 12; ++c) {
+    const LinearHarmonic& m = fam.margin[c];
+    const EnclosureCondition& cond = fam.condition[c];
+    if (m.is_vertical()) {
+      // Critical curve of two fixed discs: a vertical line theta = root (quadratic in tan(theta/2)).
+      for (double th : roots(m.a)) on_contact_curve(th, c, "vertical");
+      continue;
+    }
+    // Where the critical curve meets the contact curve. On the contact curve the slice is a
+    // point, so all crossings coincide: for i != k the condition (i, k) equals the vertical
+    // condition (i, a) with the other fixed disc a (already a candidate), and (k, a) equals
+    // (k, b). So one quartic per end of the moving disc's edge suffices (paper 3.5).
+    if (cond.i == k && !quartic_done[cond.end]) {
+      quartic_done[cond.end] = true;
+      const Harmonic2 h = product(m.a, fam.psi.b);
+      const Harmonic2 g = product(fam.psi.a, m.b);
+      const Harmonic2 diff{h.c0 - g.c0, h.c1 - g.c1, h.s1 - g.s1, h.c2 - g.c2, h.s2 - g.s2};
+      for (double th : roots(diff)) on_contact_curve(th, c, "contact");
+    }
+    // Local extremum of the critical curve: min over theta of the margin reaches zero.
+    for (double delta : extremum_zero_deltas(m)) {
+      CageEvent ev;
+      ev.source = "interior";
+      ev.condition = cond;
+      ev.theta = m.at(delta).argmin();
+      ev.delta = delta;
+      out.push_back({delta, ev});
+    }
+  }
+  // The feasible arc appears, vanishes, or becomes the whole circle.
+  for (double delta : extremum_zero_deltas(fam.psi)) {
+    CageEvent ev;
+    ev.source = "arc";
+    ev.kind = CageEvent::Kind::Immobilized;
+    ev.theta = fam.psi.at(delta).argmax();
+    ev.delta = delta;
+    out.push_back({delta, ev});
+  }
+  return out;
+}
+
+}  // namespace
+
+MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, double object_theta, int k,
+                     const Vec2& unit_dir, double tolerance) {
+  MaxIcsResult r;
+  const CageFamily fam = cage_family(frame, discs, k, unit_dir);
+  const EnclosureCheck start = check_enclosure(fam, 0.0, tolerance);
+  r.start_gap = fam.psi.a.max_value();
+  r.snapped_start = start.snapped;
+  if (start.arc.empty()) {
+    r.status = MaxIcsStatus::Overlap;
+    r.message = "the discs overlap the object: no orientation is free (slice test fails by " +
+                std::to_string(-r.start_gap) + ")";
+    return r;
+  }
+  if (start.arc.kind == Arc::Kind::Proper && !start.arc.contains(object_theta)) {
+    r.status = MaxIcsStatus::NotCaged;
+    r.message = "the object's orientation is not on the discs' feasible arc";
+    return r;
+  }
+  if (start.min_margin < 0.0) {
+    const auto& c = fam.condition[start.worst];
+    r.status = MaxIcsStatus::NotCaged;
+    r.message = "the start configuration is not an ICS region: crossing of disc " + std::to_string(c.j) +
+                "'s line on disc " + std::to_string(c.i) + "'s edge passes its end " + std::to_string(c.end);
+    return r;
+  }
+  if (start.arc.kind == Arc::Kind::Point && !(fam.psi.b(start.arc.centre) > 0.0)) {
+    r.status = MaxIcsStatus::ClosesGrasp;
+    r.message = "the grasp is immobilizing and this direction pushes disc " + std::to_string(k) +
+                " into the object; use a direction with (R n_k) . v < 0";
+    return r;
+  }
+  std::vector<Candidate> cand = candidate_events(fam);
+  cand.erase(std::remove_if(cand.begin(), cand.end(),
+                            [](const Candidate& c) { return !(c.delta > 0.0) || !std::isfinite(c.delta); }),
+             cand.end());
+  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.delta < b.delta; });
+  r.candidates = static_cast<int>(cand.size());
+
+  bool seen_arc = start.arc.kind != Arc::Kind::Point;
+  double prev = 0.0;
+  const CageEvent* prev_event = nullptr;
+  const double far_step = std::max(1.0, std::abs(frame.line[0].d) + discs[0].norm());
+  for (size_t idx = 0; idx <= cand.size() + 8; ++idx) {
+    const double hi = idx < cand.size() ? cand[idx].delta : prev + far_step * std::ldexp(1.0, int(idx - cand.size()));
+    if (hi <= prev) {
+      if (idx < cand.size()) prev_event = &cand[idx].event;
+      continue;
+    }
+    const double mid = 0.5 * (prev + hi);
+    const EnclosureCheck chk = check_enclosure(fam, mid, 0.0);
+    bool ends = false;
+    if (chk.arc.empty()) {
+      ends = seen_arc;
+      if (ends) r.event.kind = CageEvent::Kind::Immobilized;
+    } else {
+      seen_arc = true;
+      ends = chk.min_margin < 0.0;
+      if (ends) r.event.kind = CageEvent::Kind::Crossing;
+    }
+    if (ends) {
+      r.status = MaxIcsStatus::Ok;
+      r.max_ics = prev;
+      const auto kind = r.event.kind;
+      if (prev_event) r.event = *prev_event;
+      else r.event.source = "start";
+      r.event.kind = kind;
+      r.event.delta = prev;
+      if (kind == CageEvent::Kind::Crossing && (!prev_event || prev_event->source == "arc")) {
+        r.event.condition = fam.condition[chk.worst];
+        r.event.theta = chk.worst_theta;
+      }
+      return r;
+    }
+    prev = hi;
+    if (idx < cand.size()) prev_event = &cand[idx].event;
+  }
+  r.status = MaxIcsStatus::NotCaged;
+  r.message = "no critical event found along this direction (the cage never breaks?)";
+  return r;
+}
+
+MaxIcsResult max_ics(const Scene& scene, int k, const Vec2& dir, const KernelOptions& options) {
+  MaxIcsResult r;
+  if (k < 0 || k > 2) {
+    r.message = "disc index " + std::to_string(k) + " out of range 0..2";
+    return r;
+  }
+  if (!std::isfinite(dir.x()) || !std::isfinite(dir.y()) || dir.norm() == 0.0) {
+    r.message = "direction must be a finite non-zero vector";
+    return r;
+  }
+  if (auto err = validate_scene(scene, options.overlap_tolerance)) {
+    r.message = err->to_string();
+    if (err->message.find("overlaps") != std::string::npos) r.status = MaxIcsStatus::Overlap;
+    return r;
+  }
+  std::string why;
+  const auto frame = make_cage_frame(scene, &why);
+  if (!frame) {
+    r.status = MaxIcsStatus::NotSpanning;
+    r.message = why;
+    return r;
+  }
+  const double tol = options.overlap_tolerance * diameter(scene.polygon);
+  // The object's pose must lie in the slice: g_i >= 0 (within tolerance) for the three discs.
+  const Pose& p = scene.object_pose;
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 rn = rotate(p.theta, frame->line[i].n);
+    const double g = frame->line[i].d + rn.dot(Vec2(p.x, p.y) - scene.discs[i]);
+    if (g < -tol) {
+      r.status = MaxIcsStatus::NotCaged;
+      r.message = "the object at its pose is not between the discs (disc " + std::to_string(i) +
+                  " is on the wrong side of its edge's line)";
+      return r;
+    }
+  }
+  return max_ics(*frame, scene.discs, p.theta, k, dir.normalized(), tol);
+}
+
+}  // namespace ics::kernel

@@ -1,0 +1,133 @@
+// Scene validation and small geometric helpers of the floating-point kernel.
+#include "ics/kernel/scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ics::kernel {
+namespace {
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+std::string idx(const char* name, size_t i) { return std::string(name) + "[" + std::to_string(i) + "]"; }
+}  // namespace
+
+Vec2 rotate(double theta, const Vec2& v) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+Vec2 to_world(const Pose& pose, const Vec2& p) { return rotate(pose.theta, p) + Vec2(pose.x, pose.y); }
+Vec2 to_object(const Pose& pose, const Vec2& q) { return rotate(-pose.theta, q - Vec2(pose.x, pose.y)); }
+
+Vec2 inward_normal(const std::vector<Vec2>& polygon, int e) {
+  const Vec2 tau = (polygon[(e + 1) % polygon.size()] - polygon[e]).normalized();
+  return {-tau.y(), tau.x()};
+}
+
+Vec2 disc_centre_on_edge(const std::vector<Vec2>& polygon, int e, double f, double r, const Pose& pose) {
+  const Vec2& a = polygon[e];
+  const Vec2& b = polygon[(e + 1) % polygon.size()];
+  const Vec2 p = a + f * (b - a) - r * inward_normal(polygon, e);
+  return to_world(pose, p);
+}
+
+double diameter(const std::vector<Vec2>& polygon) {
+  double d = 0.0;
+  for (size_t i = 0; i < polygon.size(); ++i)
+    for (size_t j = i + 1; j < polygon.size(); ++j) d = std::max(d, (polygon[i] - polygon[j]).norm());
+  return d;
+}
+
+double signed_distance(const std::vector<Vec2>& polygon, const Vec2& p) {
+  const size_t n = polygon.size();
+  bool inside = true;
+  double best = INFINITY;
+  for (size_t e = 0; e < n; ++e) {
+    const Vec2& a = polygon[e];
+    const Vec2& b = polygon[(e + 1) % n];
+    const Vec2 ab = b - a;
+    if (cross(ab, p - a) < 0) inside = false;
+    const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * ab - p).norm());
+  }
+  return inside ? -best : best;
+}
+
+std::optional<ValidationError> validate_polygon(const std::vector<Vec2>& poly) {
+  const size_t n = poly.size();
+  if (n < 3) return ValidationError{"polygon", "needs at least 3 vertices, got " + std::to_string(n)};
+  for (size_t i = 0; i < n; ++i)
+    if (!std::isfinite(poly[i].x()) || !std::isfinite(poly[i].y()))
+      return ValidationError{idx("polygon", i), "is not a finite number"};
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (poly[i] == poly[j])
+        return ValidationError{"polygon", "vertices " + std::to_string(i) + " and " + std::to_string(j) + " are repeated"};
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& a = poly[i];
+    const Vec2& b = poly[(i + 1) % n];
+    const Vec2& c = poly[(i + 2) % n];
+    const double turn = cross(b - a, c - b);
+    if (turn == 0.0)
+      return ValidationError{"polygon", "vertices " + std::to_string(i) + ", " + std::to_string((i + 1) % n) + ", " +
+                                            std::to_string((i + 2) % n) + " are collinear"};
+    if (turn < 0.0) {
+      double area2 = 0.0;
+      for (size_t k = 0; k < n; ++k) area2 += cross(poly[k], poly[(k + 1) % n]);
+      if (area2 < 0.0) return ValidationError{"polygon", "vertices are clockwise; list them counter-clockwise"};
+      return ValidationError{"polygon", "is not convex (turns clockwise at vertex " + std::to_string((i + 1) % n) + ")"};
+    }
+  }
+  // Convex turns at every vertex can still wind more than once: require total turning 2 pi.
+  double total = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 u = poly[(i + 1) % n] - poly[i];
+    const Vec2 v = poly[(i + 2) % n] - poly[(i + 1) % n];
+    total += std::atan2(cross(u, v), u.dot(v));
+  }
+  if (total > 2 * 3.14159265358979323846 + 1e-6)
+    return ValidationError{"polygon", "is self-intersecting (winds more than once)"};
+  return std::nullopt;
+}
+
+std::optional<ValidationError> validate_scene(const Scene& s, double relative_tolerance) {
+  if (auto e = validate_polygon(s.polygon)) return e;
+  if (!std::isfinite(s.disc_radius)) return ValidationError{"disc_radius", "is not a finite number"};
+  if (s.disc_radius < 0) return ValidationError{"disc_radius", "must be >= 0"};
+  if (!std::isfinite(s.object_pose.x) || !std::isfinite(s.object_pose.y) || !std::isfinite(s.object_pose.theta))
+    return ValidationError{"object_pose", "is not finite"};
+  const int n = static_cast<int>(s.polygon.size());
+  for (size_t i = 0; i < 3; ++i) {
+    const int e = s.contact_edges[i];
+    if (e < 0 || e >= n)
+      return ValidationError{idx("contact_edges", i),
+                             "edge " + std::to_string(e) + " out of range 0.." + std::to_string(n - 1)};
+    for (size_t j = 0; j < i; ++j)
+      if (s.contact_edges[j] == e)
+        return ValidationError{"contact_edges", "edge " + std::to_string(e) + " is used twice"};
+    if (!std::isfinite(s.discs[i].x()) || !std::isfinite(s.discs[i].y()))
+      return ValidationError{idx("discs", i), "is not finite"};
+  }
+  const double tol = relative_tolerance * diameter(s.polygon);
+  for (size_t i = 0; i < 3; ++i) {
+    const double sd = signed_distance(s.polygon, to_object(s.object_pose, s.discs[i]));
+    if (sd < s.disc_radius - tol) {
+      std::ostringstream os;
+      os.precision(6);
+      os << "disc " << i << " overlaps the object at its pose by " << (s.disc_radius - sd);
+      return ValidationError{idx("discs", i), os.str()};
+    }
+  }
+  return std::nullopt;
+}
+
+Scene paper_triangle_scene(double r) {
+  Scene s;
+  s.polygon = {Vec2(0, 0), Vec2(1, 0), Vec2(0.5, std::sqrt(3.0) / 2)};
+  s.disc_radius = r;
+  s.object_pose = {0, 0, 0};
+  s.contact_edges = {0, 1, 2};
+  for (int i = 0; i < 3; ++i) s.discs[i] = disc_centre_on_edge(s.polygon, i, 0.5, r, s.object_pose);
+  return s;
+}
+
+}  // namespace ics::kernel

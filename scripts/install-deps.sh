@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ICS builds against; does nothing when all are present.
+set -euo pipefail
+packages=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
+          catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
