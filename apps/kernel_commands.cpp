@@ -92,7 +92,7 @@ std::string describe_event(const k::Scene& s, const k::MaxIcsResult& r) {
     std::snprintf(b, sizeof b,
                   "line of disc %d leaves edge %d of disc %d past vertex %zu at theta = %.10g rad (%s event)", c.j,
                   s.contact_edges[c.i], c.i, (s.contact_edges[c.i] + c.end) % s.polygon.size(), r.event.theta,
-                  r.event.source.c_str());
+                  r.event.source);
   }
   return b;
 }

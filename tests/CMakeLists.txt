@@ -1,1 +1,23 @@
+# Catch2 tests, one file per unit, mirroring the modules; oracles live in tests/support.
+add_library(ics_test_support STATIC support/oracle.cpp)
+target_include_directories(ics_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(ics_test_support PUBLIC ics::kernel)
 
+function(ics_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE ics_test_support ics::kernel ics::io Catch2::Catch2WithMain)
+  catch_discover_tests(${name})
+endfunction()
+
+ics_test(test_kernel
+  kernel/test_polynomial.cpp
+  kernel/test_harmonic.cpp
+  kernel/test_scene.cpp
+  kernel/test_cage.cpp
+  kernel/test_max_ics.cpp)
+ics_test(test_io io/test_number.cpp io/test_scene_io.cpp)
+
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:ics>
+         ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
+add_test(NAME cli_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands.sh $<TARGET_FILE:ics>
+         ${CMAKE_SOURCE_DIR}/data)

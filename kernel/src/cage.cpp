@@ -105,15 +105,33 @@ EnclosureCheck check_enclosure(const CageFamily& fam, double delta, double toler
   r.arc = feasible_arc(fam, delta, tolerance, &r.snapped);
   if (r.arc.empty()) return r;
   r.min_margin = std::numeric_limits<double>::infinity();
-  for (int c = 0; c < 12; ++c) {
-    double th = 0.0;
-    const double m = min_on_arc(fam.margin[c].at(delta), r.arc, &th);
-    if (m < r.min_margin) {
-      r.min_margin = m;
-      r.worst = c;
-      r.worst_theta = th;
+  if (r.arc.kind != Arc::Kind::Proper) {
+    for (int c = 0; c < 12; ++c) {
+      double th = 0.0;
+      const double m = min_on_arc(fam.margin[c].at(delta), r.arc, &th);
+      if (m < r.min_margin) r.min_margin = m, r.worst = c, r.worst_theta = th;
     }
+    return r;
   }
+  // Proper arc: the twelve minima share the end points' cosines and sines; an interior
+  // minimum lies on the arc iff its direction is within half_width of the centre.
+  const double lo = r.arc.lo(), hi = r.arc.hi();
+  const double cl = std::cos(lo), sl = std::sin(lo), ch = std::cos(hi), sh = std::sin(hi);
+  const double cc = std::cos(r.arc.centre), sc = std::sin(r.arc.centre), cw = std::cos(r.arc.half_width);
+  for (int c = 0; c < 12; ++c) {
+    const Harmonic h = fam.margin[c].at(delta);
+    double m = h.at(cl, sl), th = lo;
+    const double vh = h.at(ch, sh);
+    if (vh < m) m = vh, th = hi;
+    const double amp = h.amplitude();
+    if (amp > 0.0 && -(h.cc * cc + h.cs * sc) >= amp * cw && h.c0 - amp < m) {
+      m = h.c0 - amp;
+      th = std::nan("");  // computed below only for the worst condition
+    }
+    if (m < r.min_margin) r.min_margin = m, r.worst = c, r.worst_theta = th;
+  }
+  if (std::isnan(r.worst_theta)) r.worst_theta = fam.margin[r.worst].at(delta).argmin();
+  r.worst_theta = wrap_angle(r.worst_theta);
   return r;
 }
 

@@ -12,7 +12,13 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 double Harmonic::operator()(double theta) const { return c0 + cc * std::cos(theta) + cs * std::sin(theta); }
-double Harmonic::amplitude() const { return std::hypot(cc, cs); }
+// Coefficients are lengths of ordinary scale: sqrt is as accurate as hypot here and cheaper.
+double Harmonic::amplitude() const { return std::sqrt(cc * cc + cs * cs); }
+
+double LinearHarmonic::operator()(double theta, double delta) const {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return a.at(c, s) + delta * b.at(c, s);
+}
 double Harmonic::argmax() const { return std::atan2(cs, cc); }
 double Harmonic::argmin() const { return wrap_angle(std::atan2(cs, cc) + kPi); }
 
@@ -34,6 +40,7 @@ Harmonic2 product(const Harmonic& p, const Harmonic& q) {
 }
 
 double wrap_angle(double theta) {
+  if (theta >= -kPi && theta < kPi) return theta;
   double r = std::fmod(theta + kPi, 2 * kPi);
   if (r < 0) r += 2 * kPi;
   return r - kPi;
@@ -54,35 +61,31 @@ std::vector<double> roots(const Harmonic2& h) {
   const double scale = std::max({std::abs(h.c0), std::abs(h.c1), std::abs(h.s1), std::abs(h.c2), std::abs(h.s2)});
   if (scale == 0.0) return {};
   // The substitution t = tan((theta - phi)/2) loses the root theta = phi + pi; pick phi where
-  // |h(phi + pi)| is largest among a few shifts so that no root sits near t = infinity.
-  double phi = 0.0, best = -1.0;
-  for (int s = 0; s < 8; ++s) {
-    const double cand = s * kPi / 4;
-    const double v = std::abs(h(cand + kPi));
-    if (v > best) {
-      best = v;
-      phi = cand;
-    }
+  // |h(phi + pi)| is largest among four shifts so that no root sits near t = infinity.
+  // cos/sin of phi and 2 phi for phi = 0, pi/4, pi/2, 3 pi/4 (no trigonometric calls).
+  constexpr double r = 0.70710678118654752440;
+  static const double kCos[4] = {1, r, 0, -r}, kSin[4] = {0, r, 1, r};
+  static const double kCos2[4] = {1, 0, -1, 0}, kSin2[4] = {0, 1, 0, -1};
+  int best_shift = 0;
+  double best = -1.0;
+  for (int s = 0; s < 4; ++s) {
+    // h(phi + pi) = c0 - (c1 cos phi + s1 sin phi) + (c2 cos 2phi + s2 sin 2phi)
+    const double v = std::abs(h.c0 - h.c1 * kCos[s] - h.s1 * kSin[s] + h.c2 * kCos2[s] + h.s2 * kSin2[s]);
+    if (v > best) best = v, best_shift = s;
   }
+  const double phi = best_shift * kPi / 4;
+  const double cp = kCos[best_shift], sp = kSin[best_shift], c2p = kCos2[best_shift], s2p = kSin2[best_shift];
   // Rewrite h(phi + psi) in psi.
-  const double cp = std::cos(phi), sp = std::sin(phi), c2p = std::cos(2 * phi), s2p = std::sin(2 * phi);
   const double C1 = h.c1 * cp + h.s1 * sp, S1 = h.s1 * cp - h.c1 * sp;
   const double C2 = h.c2 * c2p + h.s2 * s2p, S2 = h.s2 * c2p - h.c2 * s2p;
   // (1 + t^2)^2 h = quartic in t.
-  const std::vector<double> quartic = {h.c0 + C1 + C2, 2 * S1 + 4 * S2, 2 * h.c0 - 6 * C2, 2 * S1 - 4 * S2,
-                                       h.c0 - C1 + C2};
+  const double quartic[5] = {h.c0 + C1 + C2, 2 * S1 + 4 * S2, 2 * h.c0 - 6 * C2, 2 * S1 - 4 * S2, h.c0 - C1 + C2};
+  double ts[8];
+  const int m = real_roots(quartic, 5, ts);
   std::vector<double> out;
-  for (double t : real_roots(quartic)) {
-    double theta = phi + 2 * std::atan(t);
-    for (int it = 0; it < 3; ++it) {
-      const double d = h.derivative(theta);
-      if (d == 0.0) break;
-      const double step = h(theta) / d;
-      if (std::abs(step) > 1e-3) break;  // Newton only polishes; it must not jump to another root
-      theta -= step;
-    }
-    out.push_back(wrap_angle(theta));
-  }
+  out.reserve(m);
+  // real_roots refines t to full precision already; theta = phi + 2 atan(t) keeps it.
+  for (int i = 0; i < m; ++i) out.push_back(wrap_angle(phi + 2 * std::atan(ts[i])));
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -93,7 +96,10 @@ std::vector<double> extremum_zero_deltas(const LinearHarmonic& h) {
   const double q2 = b.cc * b.cc + b.cs * b.cs - b.c0 * b.c0;
   const double q1 = 2 * (a.cc * b.cc + a.cs * b.cs - a.c0 * b.c0);
   const double q0 = a.cc * a.cc + a.cs * a.cs - a.c0 * a.c0;
-  return real_roots({q0, q1, q2});
+  const double q[3] = {q0, q1, q2};
+  double out[2];
+  const int m = real_roots(q, 3, out);
+  return std::vector<double>(out, out + m);
 }
 
 bool Arc::contains(double theta) const {

@@ -30,11 +30,15 @@ struct Candidate {
 /// Between two consecutive candidates one enclosure test decides the whole cell.
 std::vector<Candidate> candidate_events(const CageFamily& fam) {
   std::vector<Candidate> out;
+  out.reserve(48);
   const int k = fam.moving;
   auto on_contact_curve = [&](double theta, int c, const char* source) {
-    const double b = fam.psi.b(theta);
-    if (b == 0.0) return;  // an asymptote: never on the contact curve
-    const double delta = -fam.psi.a(theta) / b;
+    const double ct = std::cos(theta), st = std::sin(theta);
+    const double b = fam.psi.b.at(ct, st);
+    // Only the physical branch (b > 0), where the feasible region grows with delta, can be
+    // where a violation first enters it; on the other branch the region recedes.
+    if (!(b > 0.0)) return;
+    const double delta = -fam.psi.a.at(ct, st) / b;
     CageEvent ev;
     ev.source = source;
     ev.condition = fam.condition[c];
@@ -69,7 +73,8 @@ std::vector<Candidate> candidate_events(const CageFamily& fam) {
       ev.condition = cond;
       ev.theta = m.at(delta).argmin();
       ev.delta = delta;
-      out.push_back({delta, ev});
+      // An interior event matters only inside the feasible region.
+      if (fam.psi(ev.theta, delta) >= 0.0) out.push_back({delta, ev});
     }
   }
   // The feasible arc appears, vanishes, or becomes the whole circle.
@@ -99,7 +104,7 @@ MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, d
                 std::to_string(-r.start_gap) + ")";
     return r;
   }
-  if (start.arc.kind == Arc::Kind::Proper && !start.arc.contains(object_theta)) {
+  if (fam.psi.a(object_theta) < -tolerance) {
     r.status = MaxIcsStatus::NotCaged;
     r.message = "the object's orientation is not on the discs' feasible arc";
     return r;
@@ -153,7 +158,7 @@ MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, d
       else r.event.source = "start";
       r.event.kind = kind;
       r.event.delta = prev;
-      if (kind == CageEvent::Kind::Crossing && (!prev_event || prev_event->source == "arc")) {
+      if (kind == CageEvent::Kind::Crossing && (!prev_event || std::string(prev_event->source) == "arc")) {
         r.event.condition = fam.condition[chk.worst];
         r.event.theta = chk.worst_theta;
       }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace ics::kernel {
 namespace {
@@ -15,18 +16,18 @@ constexpr double kNegligibleLeading = 1e-14;
 /// a (double) root: extra candidates are harmless to callers, missed tangencies are not.
 constexpr double kDoubleRootTolerance = 1e-12;
 
-std::vector<double> derivative(const std::vector<double>& c) {
-  std::vector<double> d;
-  for (size_t i = 1; i < c.size(); ++i) d.push_back(c[i] * static_cast<double>(i));
-  return d;
+double horner(const double* c, int n, double x) {
+  double r = 0.0;
+  for (int i = n; i-- > 0;) r = r * x + c[i];
+  return r;
 }
 
-double refine(const std::vector<double>& c, const std::vector<double>& dc, double lo, double hi) {
-  double flo = evaluate(c, lo);
+double refine(const double* c, int n, const double* dc, double lo, double hi) {
+  double flo = horner(c, n, lo);
   if (flo == 0.0) return lo;
   double x = 0.5 * (lo + hi);
   for (int it = 0; it < 100; ++it) {
-    const double fx = evaluate(c, x);
+    const double fx = horner(c, n, x);
     if (fx == 0.0) return x;
     if ((fx < 0) == (flo < 0)) {
       lo = x;
@@ -34,16 +35,46 @@ double refine(const std::vector<double>& c, const std::vector<double>& dc, doubl
     } else {
       hi = x;
     }
-    const double dfx = evaluate(dc, x);
+    const double dfx = horner(dc, n - 1, x);
     double next = (dfx != 0.0) ? x - fx / dfx : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - x) <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x)) ||
-        hi - lo <= 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) {
-      return next;
-    }
+    const double eps = 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x));
+    if (std::abs(next - x) <= eps || hi - lo <= eps) return next;
     x = next;
   }
   return x;
+}
+
+/// Real roots of c[0] + c[1] x + c[2] x^2 + c[3] x^3 (c[3] != 0) in closed form (trigonometric
+/// or Cardano), each polished by two Newton steps.
+int cubic_roots(const double* c, double* out, double scale) {
+  const double a = c[2] / c[3], b = c[1] / c[3], d = c[0] / c[3];
+  // x = t - a/3: t^3 + p t + q = 0
+  const double p = b - a * a / 3, q = 2 * a * a * a / 27 - a * b / 3 + d;
+  const double shift = -a / 3;
+  int m = 0;
+  const double disc = q * q / 4 + p * p * p / 27;
+  if (p == 0.0 && q == 0.0) {
+    out[m++] = shift;
+  } else if (disc > 0) {
+    const double sq = std::sqrt(disc);
+    out[m++] = std::cbrt(-q / 2 + sq) + std::cbrt(-q / 2 - sq) + shift;
+  } else {
+    const double r = std::sqrt(-p / 3);
+    const double arg = std::clamp(3 * q / (2 * p * r), -1.0, 1.0);
+    const double phi = std::acos(arg) / 3;
+    for (int k = 0; k < 3; ++k) out[m++] = 2 * r * std::cos(phi - 2 * 3.14159265358979323846 * k / 3) + shift;
+  }
+  const double dc[3] = {c[1], 2 * c[2], 3 * c[3]};
+  for (int i = 0; i < m; ++i)
+    for (int it = 0; it < 2; ++it) {
+      const double f = horner(c, 4, out[i]), df = horner(dc, 3, out[i]);
+      if (df == 0.0 || f == 0.0) break;
+      out[i] -= f / df;
+    }
+  (void)scale;
+  std::sort(out, out + m);
+  return m;
 }
 
 }  // namespace
@@ -54,49 +85,69 @@ double evaluate(const std::vector<double>& coeffs, double x) {
   return r;
 }
 
-std::vector<double> real_roots(std::vector<double> c) {
+int real_roots(const double* coeffs, int n, double* out) {
+  double c[8];
   double scale = 0.0;
-  for (double v : c) scale = std::max(scale, std::abs(v));
-  if (scale == 0.0) return {};
-  while (!c.empty() && std::abs(c.back()) <= kNegligibleLeading * scale) c.pop_back();
-  if (c.size() <= 1) return {};
-  if (c.size() == 2) return {-c[0] / c[1]};
-  if (c.size() == 3) {
+  for (int i = 0; i < n; ++i) c[i] = coeffs[i], scale = std::max(scale, std::abs(coeffs[i]));
+  if (scale == 0.0) return 0;
+  while (n > 0 && std::abs(c[n - 1]) <= kNegligibleLeading * scale) --n;
+  if (n <= 1) return 0;
+  if (n == 2) {
+    out[0] = -c[0] / c[1];
+    return 1;
+  }
+  if (n == 3) {
     const double a = c[2], b = c[1], cc = c[0];
     const double disc = b * b - 4 * a * cc;
     if (disc < 0) {
       // A near-double root still counts as a candidate.
       const double x = -b / (2 * a);
-      if (std::abs(evaluate(c, x)) <= kDoubleRootTolerance * scale) return {x};
-      return {};
+      if (std::abs(horner(c, n, x)) <= kDoubleRootTolerance * scale) {
+        out[0] = x;
+        return 1;
+      }
+      return 0;
     }
     const double q = -0.5 * (b + std::copysign(std::sqrt(disc), b));
-    std::vector<double> r;
-    r.push_back(q / a);
-    if (q != 0.0) r.push_back(cc / q);
-    std::sort(r.begin(), r.end());
-    return r;
+    int m = 0;
+    out[m++] = q / a;
+    if (q != 0.0) out[m++] = cc / q;
+    if (m == 2 && out[0] > out[1]) std::swap(out[0], out[1]);
+    return m;
   }
-  const std::vector<double> dc = derivative(c);
-  const std::vector<double> crit = real_roots(dc);
+  if (n == 4) return cubic_roots(c, out, scale);
+  double dc[8];
+  for (int i = 1; i < n; ++i) dc[i - 1] = c[i] * i;
+  double crit[8];
+  const int ncrit = real_roots(dc, n - 1, crit);
   double bound = 0.0;
-  for (size_t i = 0; i + 1 < c.size(); ++i) bound = std::max(bound, std::abs(c[i] / c.back()));
+  for (int i = 0; i + 1 < n; ++i) bound = std::max(bound, std::abs(c[i] / c[n - 1]));
   bound += 1.0;
-  std::vector<double> pts;
-  pts.push_back(-bound);
-  for (double x : crit)
-    if (x > -bound && x < bound) pts.push_back(x);
-  pts.push_back(bound);
-  std::vector<double> out;
-  for (size_t i = 0; i + 1 < pts.size(); ++i) {
-    const double fl = evaluate(c, pts[i]), fr = evaluate(c, pts[i + 1]);
-    if ((fl < 0 && fr > 0) || (fl > 0 && fr < 0)) out.push_back(refine(c, dc, pts[i], pts[i + 1]));
+  double pts[10];
+  int np = 0;
+  pts[np++] = -bound;
+  for (int i = 0; i < ncrit; ++i)
+    if (crit[i] > -bound && crit[i] < bound) pts[np++] = crit[i];
+  pts[np++] = bound;
+  int m = 0;
+  for (int i = 0; i + 1 < np; ++i) {
+    const double fl = horner(c, n, pts[i]), fr = horner(c, n, pts[i + 1]);
+    if ((fl < 0 && fr > 0) || (fl > 0 && fr < 0)) out[m++] = refine(c, n, dc, pts[i], pts[i + 1]);
   }
-  for (double x : crit)
-    if (std::abs(evaluate(c, x)) <= kDoubleRootTolerance * scale * std::max(1.0, std::pow(std::abs(x), c.size() - 1)))
-      out.push_back(x);
-  std::sort(out.begin(), out.end());
-  return out;
+  for (int i = 0; i < ncrit; ++i) {
+    const double x = crit[i];
+    if (std::abs(horner(c, n, x)) <= kDoubleRootTolerance * scale * std::max(1.0, std::pow(std::abs(x), n - 1)))
+      out[m++] = x;
+  }
+  std::sort(out, out + m);
+  return m;
+}
+
+std::vector<double> real_roots(std::vector<double> c) {
+  if (c.size() > 8) throw std::invalid_argument("real_roots: degree above 7 is not supported");
+  double out[8];
+  const int m = real_roots(c.data(), static_cast<int>(c.size()), out);
+  return std::vector<double>(out, out + m);
 }
 
 }  // namespace ics::kernel

@@ -45,6 +45,9 @@ SliceGeometry slice_geometry(const Scene& s, const std::array<Vec2, 3>& q, doubl
   const Vec2 t01 = meet(0, 1);
   // Free side of line 2: the disc centre is outside: (R n_2).(Q_2 - t) <= n_2.a_2 - r.
   g.feasible = N[2].dot(q[2] - t01) <= E[2].n.dot(E[2].a) - s.disc_radius;
+  const Vec2 t02 = meet(0, 2), t12 = meet(1, 2);
+  g.centroid = (t01 + t02 + t12) / 3.0;
+  g.size = std::max({(t01 - g.centroid).norm(), (t02 - g.centroid).norm(), (t12 - g.centroid).norm()});
   g.margin = INFINITY;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
@@ -115,7 +118,7 @@ double min_margin_on(const Scene& s, const std::array<Vec2, 3>& q, double lo, do
 
 }  // namespace
 
-double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double step_rel) {
+double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double step_rel, double rel_tol) {
   double diam = 0;
   for (auto& a : s.polygon)
     for (auto& b : s.polygon) diam = std::max(diam, (a - b).norm());
@@ -141,7 +144,7 @@ double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double step_r
     a = b;
     if (a > 100 * diam) return INFINITY;
   }
-  for (int it = 0; it < 60; ++it) {
+  for (int it = 0; it < 200 && b - a > rel_tol * a; ++it) {
     const double m = 0.5 * (a + b);
     double h = hint;
     if (broken(m, &h)) b = m;

@@ -18,13 +18,16 @@ using kernel::Vec2;
 struct SliceGeometry {
   bool feasible = false;
   double margin = 0.0;
+  Vec2 centroid = Vec2::Zero();  ///< of the three crossings (inside the slice when feasible)
+  double size = 0.0;             ///< largest distance from the centroid to a crossing
 };
 SliceGeometry slice_geometry(const Scene& s, const std::array<Vec2, 3>& discs, double theta);
 
 /// Brute-force MaxICS of disc k along unit dir: the arc is grown from the object's
 /// orientation by stepping and bisection, margins are minimised by sampling and golden
-/// section, and delta is scanned then bisected. Returns -1 when the start is not caged.
-double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double delta_step_rel = 1e-3);
+/// section, and delta is scanned then bisected to a relative width rel_tol. Returns -1 when the start is not caged.
+double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double delta_step_rel = 1e-3,
+                           double rel_tol = 1e-13);
 
 /// Flood fill of a grid of translations at orientation theta around the slice triangle:
 /// true when the free cell containing `seed` does not reach the boundary of a box `box_scale`

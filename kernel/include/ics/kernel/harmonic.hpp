@@ -34,7 +34,7 @@ struct LinearHarmonic {
   Harmonic b;
 
   Harmonic at(double delta) const { return a + b * delta; }
-  double operator()(double theta, double delta) const { return a(theta) + delta * b(theta); }
+  double operator()(double theta, double delta) const;
   /// True when the condition does not depend on delta (a vertical critical curve).
   bool is_vertical() const { return b.c0 == 0.0 && b.cc == 0.0 && b.cs == 0.0; }
 };

@@ -28,7 +28,7 @@ struct CageEvent {
   /// How the event was found: "vertical" (critical curve of two fixed discs meeting the contact
   /// curve), "contact" (critical curve of the moving disc meeting the contact curve: the
   /// quartic), "interior" (local minimum of a critical curve inside the feasible region), "arc".
-  std::string source;
+  const char* source = "";
   EnclosureCondition condition;
   double theta = 0.0;
   double delta = 0.0;

@@ -10,6 +10,10 @@ namespace ics::kernel {
 /// between the real roots of the derivative and refined by safeguarded Newton iteration.
 std::vector<double> real_roots(std::vector<double> coeffs);
 
+/// Allocation-free form for degree <= 7 (n <= 8): coeffs[0..n), roots written to out (at most n - 1),
+/// returns how many.
+int real_roots(const double* coeffs, int n, double* out);
+
 /// Evaluates sum_i coeffs[i] x^i by Horner's rule.
 double evaluate(const std::vector<double>& coeffs, double x);
 

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The subcommands run on the shipped scenes and write what they say they write.
+set -u
+ics="$1"; data="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fail=0; n=0
+ok() { n=$((n + 1)); if ! eval "$1"; then echo "FAIL: $1"; fail=$((fail + 1)); fi; }
+out=$("$ics" maxics "$data/paper-triangle.json" --disc 0 --dir 0,-1 --json)
+ok '[[ "$out" == *"\"max_ics\": 0.3961434956"* ]]'
+ok '[[ "$out" == *"\"event\""* ]]'
+out=$("$ics" maxics "$data/paper-triangle-grasp-r0.05.json" --disc 1 --dir "0.866,0.5")
+ok '[[ "$out" == "MaxICS = 0.38613"* ]]'
+ok '"$ics" maxics "$data/pentagon-loose.json" --disc 1 --dir 1,0 > /dev/null'
+ok '"$ics" curves "$data/paper-triangle.json" --disc 0 --dir 0,-1 --svg "$tmp/c.svg" > /dev/null && grep -q "<svg" "$tmp/c.svg"'
+ok '"$ics" show "$data/pentagon-loose.json" --svg "$tmp/s.svg" > /dev/null && grep -q "<polygon" "$tmp/s.svg"'
+ok '"$ics" demo --out "$tmp/demo" > /dev/null && [ -s "$tmp/demo/curves.svg" ]'
+echo "cli commands: $((n - fail)) passed, $fail failed"
+[ "$fail" -eq 0 ]
