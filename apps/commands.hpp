@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 
 namespace ics::apps {
@@ -26,6 +27,10 @@ void make_dir(const std::string& dir);
 }  // namespace ics::apps
 
 namespace ics::apps {
-/// MaxICS table of the paper's grasp and its two pictures (the demo before planning).
-int run_kernel_demo(double radius, const std::string& out_dir, bool as_json);
+/// MaxICS table of the paper's grasp (printed when `print`), and its two pictures in out_dir.
+nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bool print);
+void add_planner_commands(CLI::App& app, std::function<int()>& action);
+/// Writes an output file the user named: refuses to replace an existing file unless `force`,
+/// and never writes over one of the inputs.
+void write_output(const std::string& path, const std::string& text, bool force, const std::vector<std::string>& inputs);
 }  // namespace ics::apps

@@ -149,13 +149,12 @@ int run_show(const std::string& path, const std::string& out, double tol) {
 
 }  // namespace
 
-int run_kernel_demo(double radius, const std::string& out_dir, bool as_json) {
+nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bool print) {
   const k::Scene s = k::paper_triangle_scene(radius);
-  make_dir(out_dir);
   json rows = json::array();
-  if (!as_json) {
-    std::printf("Paper grasp: unit equilateral triangle, contacts at edge midpoints, r = %g\n", radius);
-    std::printf("%-6s %-28s %-14s %s\n", "disc", "direction", "MaxICS", "event");
+  if (print) {
+    std::printf("MaxICS of the paper's grasp (unit equilateral triangle, midpoint contacts, r = %g):\n", radius);
+    std::printf("  %-5s %-28s %-12s %s\n", "disc", "direction", "MaxICS", "event");
   }
   for (int i = 0; i < 3; ++i) {
     const k::Vec2 n = k::inward_normal(s.polygon, s.contact_edges[i]);
@@ -173,24 +172,17 @@ int run_kernel_demo(double radius, const std::string& out_dir, bool as_json) {
         row["status"] = k::to_string(r.status);
       }
       rows.push_back(row);
-      if (!as_json)
-        std::printf("%-6d %-28s %-14s %s\n", i, name.c_str(),
+      if (print)
+        std::printf("  %-5d %-28s %-12s %s\n", i, name.c_str(),
                     r.status == k::MaxIcsStatus::Ok ? std::to_string(r.max_ics).c_str() : "-",
                     r.status == k::MaxIcsStatus::Ok ? describe_event(s, r).c_str() : k::to_string(r.status));
     }
   }
   const k::Vec2 dir0 = -k::inward_normal(s.polygon, 0);
   const k::MaxIcsResult r0 = k::max_ics(s, 0, dir0);
-  write_text(out_dir + "/scene.svg", scene_picture(s, "Paper grasp: contacts at edge midpoints").str());
+  write_text(out_dir + "/grasp.svg", scene_picture(s, "Paper grasp: contacts at edge midpoints").str());
   write_text(out_dir + "/curves.svg", curves_picture(s, 0, dir0, r0).str());
-  if (as_json) {
-    std::cout << json{{"maxics", rows}, {"scene_svg", out_dir + "/scene.svg"}, {"curves_svg", out_dir + "/curves.svg"}}
-                     .dump(2)
-              << "\n";
-  } else {
-    std::printf("wrote %s/scene.svg and %s/curves.svg\n", out_dir.c_str(), out_dir.c_str());
-  }
-  return 0;
+  return rows;
 }
 
 void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
@@ -224,11 +216,6 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   sh->add_option("--tolerance", o->tol, "overlap tolerance relative to the polygon's diameter");
   sh->callback([o, &action] { action = [o] { return run_show(o->scene, o->out, o->tol); }; });
 
-  auto* dm = app.add_subcommand("demo", "the paper's experiment on the unit equilateral triangle");
-  dm->add_option("--out", o->demo_out, "output folder (default demo-out)");
-  dm->add_option("--radius", o->radius, "disc radius (default 0)")->check(CLI::NonNegativeNumber);
-  dm->add_flag("--json", o->json, "print one JSON object");
-  dm->callback([o, &action] { action = [o] { return run_kernel_demo(o->radius, o->demo_out, o->json); }; });
 }
 
 }  // namespace ics::apps

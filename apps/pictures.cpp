@@ -97,7 +97,8 @@ Svg curves_picture(const k::Scene& s, int kd, const k::Vec2& dir, const k::MaxIc
   const double span = std::max(top - dmin, 1e-3 * k::diameter(s.polygon));
   const double y0 = dmin - 0.4 * span, y1 = dmin + 2.5 * span;
   const double deg = 180 / kPi;
-  Svg svg(820, 560, lo * deg, hi * deg, y0, y1, 60);
+  Svg svg(860, 580, lo * deg, hi * deg, y0, y1, 80);
+  svg.begin_clip();
   auto clip = [&](double d) { return std::clamp(d, y0 - span, y1 + span); };
   // Critical curves, thin, one colour per crossing pair.
   const char* pair_colour[6] = {"#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
@@ -153,9 +154,18 @@ Svg curves_picture(const k::Scene& s, int kd, const k::Vec2& dir, const k::MaxIc
     svg.dot(th * deg, d, 6, "fill:#d62728");
     svg.text(th * deg, d, "  critical: MaxICS = " + fmt("%.6g", d), "font-size:12px;fill:#d62728");
   }
+  svg.end_clip();
+  // Legend: one colour per crossing pair (i, j): the line of disc j crossing edge of disc i.
+  for (int c = 0; c < 6; ++c) {
+    const auto& cond = fam.condition[2 * c];
+    const double lx = 80 + 128 * c, ly = 50;
+    svg.raw("<line x1=\"" + std::to_string(lx) + "\" y1=\"" + std::to_string(ly) + "\" x2=\"" + std::to_string(lx + 22) +
+            "\" y2=\"" + std::to_string(ly) + "\" style=\"stroke:" + pair_colour[c] + ";stroke-width:2\"/>\n");
+    svg.text_px(lx + 26, ly + 4, "disc " + std::to_string(cond.j) + " on edge of " + std::to_string(cond.i), "font-size:11px");
+  }
   svg.axes("theta (degrees)", "delta (distance of disc " + std::to_string(kd) + ")", 30,
            std::pow(10.0, std::floor(std::log10(span * 2.9 / 2))) );
-  svg.text_px(70, 30,
+  svg.text_px(80, 24,
               "Contact curve (thick, physical branch between the asymptotes) and critical curves (dashed: edge end 1)",
               "font-size:13px");
   return svg;

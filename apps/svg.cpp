@@ -70,6 +70,11 @@ void Svg::arrow(double xa, double ya, double xb, double yb, const std::string& c
         << f(bx - s * ux - 0.5 * s * uy) << "," << f(by - s * uy + 0.5 * s * ux) << " " << f(bx - s * ux + 0.5 * s * uy)
         << "," << f(by - s * uy - 0.5 * s * ux) << "\"/>\n";
 }
+void Svg::begin_clip() {
+  body_ << "<clipPath id=\"plotbox\"><rect x=\"" << f(m_) << "\" y=\"" << f(m_) << "\" width=\"" << f(w_ - 2 * m_)
+        << "\" height=\"" << f(h_ - 2 * m_) << "\"/></clipPath>\n<g clip-path=\"url(#plotbox)\">\n";
+}
+
 void Svg::axes(const std::string& xlabel, const std::string& ylabel, double xtick, double ytick) {
   const std::string ax = "stroke:#333;stroke-width:1";
   body_ << "<rect x=\"" << f(m_) << "\" y=\"" << f(m_) << "\" width=\"" << f(w_ - 2 * m_) << "\" height=\""
@@ -86,10 +91,10 @@ void Svg::axes(const std::string& xlabel, const std::string& ylabel, double xtic
           << "\" style=\"" << ax << "\"/>\n";
     char b[32];
     std::snprintf(b, sizeof b, "%g", std::abs(y) < 1e-12 ? 0.0 : y);
-    text_px(4, py(y) + 4, b, "font-size:12px");
+    text_px(m_ - 8, py(y) + 4, b, "font-size:12px;text-anchor:end");
   }
   text_px(w_ / 2 - 40, h_ - 15, xlabel, "font-size:14px");
-  body_ << "<text transform=\"translate(14," << f(h_ / 2 + 40) << ") rotate(-90)\" style=\"font-family:sans-serif;font-size:14px\">"
+  body_ << "<text transform=\"translate(16," << f(h_ / 2) << ") rotate(-90)\" style=\"font-family:sans-serif;font-size:14px;text-anchor:middle\">"
         << esc(ylabel) << "</text>\n";
 }
 std::string Svg::str() const {

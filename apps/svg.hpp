@@ -25,6 +25,9 @@ class Svg {
   /// Axes with ticks and labels along the bottom and left of the plotting box.
   void axes(const std::string& xlabel, const std::string& ylabel, double xtick, double ytick);
   void raw(const std::string& s) { body_ << s; }
+  /// Everything drawn between these two calls is clipped to the plotting box.
+  void begin_clip();
+  void end_clip() { body_ << "</g>\n"; }
   std::string str() const;
   /// Writes to path; throws std::runtime_error naming the path on failure.
   void save(const std::string& path) const;

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ics/io/error.hpp"
+#include "json_write.hpp"
 
 namespace ics::io {
 namespace {
@@ -22,15 +23,7 @@ const JsonValue& require_array(const JsonValue& v, const std::string& field, siz
   return v;
 }
 
-nlohmann::ordered_json number_json(const Number& n) {
-  // A number stays a JSON number only when that spells exactly the same text; otherwise
-  // (rationals, long decimals) it is written as a string, so no written value is changed.
-  if (n.text.find('/') == std::string::npos) {
-    auto j = nlohmann::ordered_json::parse(n.text, nullptr, false);
-    if (!j.is_discarded() && j.is_number() && j.dump() == n.text) return j;
-  }
-  return nlohmann::ordered_json(n.text);
-}
+using detail::number_json;
 
 }  // namespace
 

@@ -179,6 +179,16 @@ std::optional<double> im_transl(const CageFrame& f, const std::array<Vec2, 3>& q
   return best;
 }
 
+std::array<Vec2, 3> slice_vertices(const CageFrame& f, const std::array<Vec2, 3>& q, double theta) {
+  auto meet = [&](int a, int b) {
+    const Vec2 na = rotate(theta, f.line[a].n), nb = rotate(theta, f.line[b].n);
+    const double ra = na.dot(q[a]) - f.line[a].d, rb = nb.dot(q[b]) - f.line[b].d;
+    const double det = cross(na, nb);
+    return Vec2((ra * nb.y() - rb * na.y()) / det, (na.x() * rb - nb.x() * ra) / det);
+  };
+  return {meet(0, 1), meet(0, 2), meet(1, 2)};
+}
+
 double contact_curve(const CageFamily& fam, double theta) { return -fam.psi.a(theta) / fam.psi.b(theta); }
 bool on_physical_branch(const CageFamily& fam, double theta) { return fam.psi.b(theta) > 0.0; }
 

@@ -116,7 +116,9 @@ MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, d
                 "'s line on disc " + std::to_string(c.i) + "'s edge passes its end " + std::to_string(c.end);
     return r;
   }
-  if (start.arc.kind == Arc::Kind::Point && !(fam.psi.b(start.arc.centre) > 0.0)) {
+  // From a single orientation the direction must open the slice: psi.b > 0 there. psi.b = 0
+  // (a disc sliding along its own edge's line) opens it to one side; the walk below tells.
+  if (start.arc.kind == Arc::Kind::Point && fam.psi.b(start.arc.centre) < 0.0) {
     r.status = MaxIcsStatus::ClosesGrasp;
     r.message = "the grasp is immobilizing and this direction pushes disc " + std::to_string(k) +
                 " into the object; use a direction with (R n_k) . v < 0";
@@ -143,6 +145,11 @@ MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, d
     const EnclosureCheck chk = check_enclosure(fam, mid, 0.0);
     bool ends = false;
     if (chk.arc.empty()) {
+      if (!seen_arc && !start.snapped) {
+        r.status = MaxIcsStatus::ClosesGrasp;
+        r.message = "the grasp is immobilizing and this direction does not open it";
+        return r;
+      }
       ends = seen_arc;
       if (ends) r.event.kind = CageEvent::Kind::Immobilized;
     } else {

@@ -52,6 +52,34 @@ double signed_distance(const std::vector<Vec2>& polygon, const Vec2& p) {
   return inside ? -best : best;
 }
 
+namespace {
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double L2 = ab.squaredNorm();
+  const double t = L2 > 0 ? std::clamp((p - a).dot(ab) / L2, 0.0, 1.0) : 0.0;
+  return (a + t * ab - p).norm();
+}
+bool segments_cross(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  const double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+  return ((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0));
+}
+}  // namespace
+
+double segment_polygon_distance(const std::vector<Vec2>& polygon, const Pose& pose, const Vec2& a, const Vec2& b) {
+  const Vec2 pa = to_object(pose, a), pb = to_object(pose, b);
+  if (signed_distance(polygon, pa) <= 0 || signed_distance(polygon, pb) <= 0) return 0.0;
+  double best = INFINITY;
+  const size_t n = polygon.size();
+  for (size_t e = 0; e < n; ++e) {
+    const Vec2& c = polygon[e];
+    const Vec2& d = polygon[(e + 1) % n];
+    if (segments_cross(pa, pb, c, d)) return 0.0;
+    best = std::min({best, point_segment_distance(pa, c, d), point_segment_distance(pb, c, d),
+                     point_segment_distance(c, pa, pb)});
+  }
+  return best;
+}
+
 std::optional<ValidationError> validate_polygon(const std::vector<Vec2>& poly) {
   const size_t n = poly.size();
   if (n < 3) return ValidationError{"polygon", "needs at least 3 vertices, got " + std::to_string(n)};

@@ -96,6 +96,10 @@ Pose im_config(const CageFrame& frame, const std::array<Vec2, 3>& discs);
 /// asymptote: MATH.md section 4, trap 2).
 std::optional<double> im_transl(const CageFrame& frame, const std::array<Vec2, 3>& discs, int k, const Vec2& dir);
 
+/// The three vertices L_0 ∩ L_1, L_0 ∩ L_2, L_1 ∩ L_2 of the slice triangle T(theta) (world
+/// translations of the object) for fixed disc centres.
+std::array<Vec2, 3> slice_vertices(const CageFrame& frame, const std::array<Vec2, 3>& discs, double theta);
+
 /// Contact curve value delta_c(theta) for the moving disc (eq. (3)): psi(theta, delta_c) = 0.
 /// On the physical branch psi.b(theta) > 0, and feasibility means delta >= delta_c.
 double contact_curve(const CageFamily& family, double theta);

@@ -53,6 +53,10 @@ double diameter(const std::vector<Vec2>& polygon);
 /// Signed distance from an object-frame point to the polygon boundary (negative inside).
 double signed_distance(const std::vector<Vec2>& polygon, const Vec2& p);
 
+/// Smallest distance from the world segment [a, b] to the polygon placed at pose (0 when the
+/// segment meets or enters it).
+double segment_polygon_distance(const std::vector<Vec2>& polygon, const Pose& pose, const Vec2& a, const Vec2& b);
+
 /// World point of an object-frame point at a pose, and the inverse.
 Vec2 to_world(const Pose& pose, const Vec2& p);
 Vec2 to_object(const Pose& pose, const Vec2& q);

@@ -1,0 +1,167 @@
+// Plan pictures drawn from the plan's steps and nominal poses.
+#include "plan_pictures.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "svg.hpp"
+
+namespace ics::apps {
+namespace k = ics::kernel;
+using planner::Plan;
+namespace {
+const char* kDiscColour[3] = {"#d62728", "#2ca02c", "#1f77b4"};
+
+/// Scene after the first n steps of the plan.
+k::Scene state_after(const Plan& plan, int n) {
+  k::Scene s = plan.start;
+  for (int i = 0; i < n && i < static_cast<int>(plan.steps.size()); ++i) {
+    s.discs[plan.steps[i].disc] = plan.steps[i].to;
+    s.object_pose = plan.steps[i].object_pose;
+  }
+  return s;
+}
+
+void extent(const Plan& plan, double& x0, double& x1, double& y0, double& y1) {
+  x0 = y0 = INFINITY;
+  x1 = y1 = -INFINITY;
+  for (int n = 0; n <= static_cast<int>(plan.steps.size()); ++n) {
+    const k::Scene s = state_after(plan, n);
+    for (const auto& v : s.polygon) {
+      const k::Vec2 w = k::to_world(s.object_pose, v);
+      x0 = std::min(x0, w.x()), x1 = std::max(x1, w.x()), y0 = std::min(y0, w.y()), y1 = std::max(y1, w.y());
+    }
+    for (const auto& d : s.discs) {
+      x0 = std::min(x0, d.x() - s.disc_radius), x1 = std::max(x1, d.x() + s.disc_radius);
+      y0 = std::min(y0, d.y() - s.disc_radius), y1 = std::max(y1, d.y() + s.disc_radius);
+    }
+  }
+  const double pad = 0.08 * std::max(x1 - x0, y1 - y0);
+  x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
+}
+
+void draw_config(Svg& svg, const k::Scene& s, double opacity, bool discs) {
+  std::vector<std::pair<double, double>> pts;
+  for (const auto& v : s.polygon) {
+    const k::Vec2 w = k::to_world(s.object_pose, v);
+    pts.emplace_back(w.x(), w.y());
+  }
+  char style[160];
+  std::snprintf(style, sizeof style, "fill:#f2e6c9;fill-opacity:%.2f;stroke:#8a6d3b;stroke-opacity:%.2f;stroke-width:1.2",
+                opacity, std::min(1.0, opacity + 0.3));
+  svg.polygon(pts, style);
+  if (!discs) return;
+  for (int i = 0; i < 3; ++i) {
+    if (s.disc_radius > 0)
+      svg.circle(s.discs[i].x(), s.discs[i].y(), s.disc_radius,
+                 std::string("fill:") + kDiscColour[i] + ";fill-opacity:0.35;stroke:" + kDiscColour[i]);
+    svg.dot(s.discs[i].x(), s.discs[i].y(), 3.5, std::string("fill:") + kDiscColour[i]);
+  }
+}
+}  // namespace
+
+std::string plan_snapshots_svg(const planner::PlanResult& r, const std::string& caption) {
+  double x0, x1, y0, y1;
+  extent(r.plan, x0, x1, y0, y1);
+  const double W = 900, H = std::clamp(900 * (y1 - y0) / (x1 - x0), 300.0, 1200.0);
+  Svg svg(W, H, x0, x1, y0, y1, 30);
+  const auto& imm = r.immobilized_after;
+  for (size_t i = 0; i < imm.size(); ++i) {
+    const k::Scene s = state_after(r.plan, imm[i] + 1);
+    draw_config(svg, s, 0.15 + 0.5 * (i + 1) / imm.size(), i + 1 == imm.size());
+  }
+  draw_config(svg, r.plan.start, 0.25, true);
+  svg.text_px(10, 20, caption, "font-size:14px");
+  return svg.str();
+}
+
+std::string plan_stages_svg(const Plan& plan, int first, int last, const std::string& caption) {
+  const int panels = last - first + 2;
+  const int cols = std::min(panels, 4), rows = (panels + cols - 1) / cols;
+  // Common frame around the configurations shown.
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (int n = first; n <= last + 1; ++n) {
+    const k::Scene s = state_after(plan, n);
+    for (const auto& v : s.polygon) {
+      const k::Vec2 w = k::to_world(s.object_pose, v);
+      x0 = std::min(x0, w.x()), x1 = std::max(x1, w.x()), y0 = std::min(y0, w.y()), y1 = std::max(y1, w.y());
+    }
+    for (const auto& d : s.discs)
+      x0 = std::min(x0, d.x()), x1 = std::max(x1, d.x()), y0 = std::min(y0, d.y()), y1 = std::max(y1, d.y());
+  }
+  const double pad = 0.15 * std::max(x1 - x0, y1 - y0);
+  x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
+  const double pw = 280, ph = std::clamp(280 * (y1 - y0) / (x1 - x0), 150.0, 420.0);
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cols * pw << "\" height=\"" << rows * ph + 30
+      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"10\" y=\"20\" style=\"font-family:sans-serif;font-size:14px\">" << caption << "</text>\n";
+  for (int p = 0; p < panels; ++p) {
+    const int n = first + p;  // state after n steps
+    Svg svg(pw, ph, x0, x1, y0, y1, 12);
+    const k::Scene s = state_after(plan, n);
+    if (p > 0) {
+      const auto& st = plan.steps[n - 1];
+      const k::Scene before = state_after(plan, n - 1);
+      svg.arrow(before.discs[st.disc].x(), before.discs[st.disc].y(), st.to.x(), st.to.y(), "#444");
+    }
+    draw_config(svg, s, 0.8, true);
+    svg.text_px(8, ph - 8, p == 0 ? "start" : plan.steps[n - 1].label, "font-size:11px");
+    out << "<g transform=\"translate(" << (p % cols) * pw << "," << 30 + (p / cols) * ph << ")\">\n";
+    std::string inner = svg.str();
+    inner = inner.substr(inner.find('\n') + 1);
+    inner = inner.substr(0, inner.rfind("</svg>"));
+    out << inner << "<rect width=\"" << pw << "\" height=\"" << ph << "\" style=\"fill:none;stroke:#ccc\"/>\n</g>\n";
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
+std::string plan_animation_html(const Plan& plan, const std::string& title) {
+  double x0, x1, y0, y1;
+  extent(plan, x0, x1, y0, y1);
+  std::ostringstream js;
+  js.precision(10);
+  js << "const poly=[";
+  for (const auto& v : plan.start.polygon) js << "[" << v.x() << "," << v.y() << "],";
+  js << "];\nconst r=" << plan.start.disc_radius << ";\nconst frames=[";
+  for (int n = 0; n <= static_cast<int>(plan.steps.size()); ++n) {
+    const k::Scene s = state_after(plan, n);
+    js << "{d:[";
+    for (const auto& d : s.discs) js << "[" << d.x() << "," << d.y() << "],";
+    js << "],p:[" << s.object_pose.x << "," << s.object_pose.y << "," << s.object_pose.theta << "],l:\""
+       << (n == 0 ? std::string("start") : plan.steps[n - 1].label) << "\"},\n";
+  }
+  js << "];\nconst box=[" << x0 << "," << x1 << "," << y0 << "," << y1 << "];\n";
+  std::ostringstream h;
+  h << R"(<!DOCTYPE html><html><head><meta charset="utf-8"><title>)" << title << R"(</title>
+<style>body{font-family:sans-serif;margin:16px}svg{border:1px solid #ccc;background:#fff}</style></head><body>
+<h3>)" << title << R"(</h3><div><button id="play">play</button> <button id="step">step</button>
+<span id="label"></span></div><svg id="view" width="800" height="600"></svg>
+<script>
+)" << js.str() << R"(
+const W=800,H=600,s=Math.min(W/(box[1]-box[0]),H/(box[3]-box[2]));
+const X=x=>(x-box[0])*s, Y=y=>H-(y-box[2])*s, col=["#d62728","#2ca02c","#1f77b4"];
+const view=document.getElementById("view"); let t=0, playing=false;
+function lerp(a,b,u){return a+(b-a)*u}
+function draw(){
+  const i=Math.min(Math.floor(t),frames.length-1), j=Math.min(i+1,frames.length-1), u=t-i;
+  const A=frames[i],B=frames[j]; const p=[0,1,2].map(c=>lerp(A.p[c],B.p[c],u));
+  let pts=poly.map(v=>{const c=Math.cos(p[2]),n=Math.sin(p[2]);return X(c*v[0]-n*v[1]+p[0])+","+Y(n*v[0]+c*v[1]+p[1])}).join(" ");
+  let g='<polygon points="'+pts+'" style="fill:#f2e6c9;stroke:#8a6d3b;stroke-width:1.5"/>';
+  for(let k=0;k<3;k++){const x=lerp(A.d[k][0],B.d[k][0],u),y=lerp(A.d[k][1],B.d[k][1],u);
+    g+='<circle cx="'+X(x)+'" cy="'+Y(y)+'" r="'+Math.max(3,r*s)+'" style="fill:'+col[k]+';fill-opacity:0.5;stroke:'+col[k]+'"/>';}
+  view.innerHTML=g; document.getElementById("label").textContent="step "+i+" of "+(frames.length-1)+": "+B.l;
+}
+function tick(){ if(!playing) return; t+=0.02; if(t>=frames.length-1){t=frames.length-1;playing=false} draw(); requestAnimationFrame(tick); }
+document.getElementById("play").onclick=()=>{ if(t>=frames.length-1) t=0; playing=!playing; tick(); };
+document.getElementById("step").onclick=()=>{ playing=false; t=Math.min(Math.floor(t)+1,frames.length-1); draw(); };
+draw();
+</script></body></html>
+)";
+  return h.str();
+}
+
+}  // namespace ics::apps

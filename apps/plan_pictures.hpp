@@ -1,0 +1,18 @@
+// Pictures of plans: immobilized configurations (paper Fig. 8), cycle stages (Fig. 9), animation.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ics/planner/manipulation.hpp"
+
+namespace ics::apps {
+
+/// All immobilized configurations of the plan overlaid in one frame (Fig. 8).
+std::string plan_snapshots_svg(const planner::PlanResult& result, const std::string& caption);
+/// Panels of the configurations after steps [first, last] (Fig. 9), with the moving disc's path.
+std::string plan_stages_svg(const planner::Plan& plan, int first, int last, const std::string& caption);
+/// A self-contained HTML page that animates every step of the plan.
+std::string plan_animation_html(const planner::Plan& plan, const std::string& title);
+
+}  // namespace ics::apps

@@ -1,0 +1,65 @@
+// Plain data of the planner: statuses, options, steps and plans (they serialise to ics-plan/1).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ics/io/plan_io.hpp"
+#include "ics/kernel/scene.hpp"
+
+namespace ics::planner {
+
+using kernel::Pose;
+using kernel::Scene;
+using kernel::Vec2;
+
+/// Every outcome of a planning call.
+enum class Status {
+  Solved,
+  Infeasible,    ///< no plan of this kind exists for the input (the message says why)
+  InvalidInput,  ///< the input is malformed or violates a precondition
+  Degenerate,    ///< the computation met a degenerate configuration it cannot resolve
+};
+const char* to_string(Status s);
+
+/// Which translation / rotation step computation to use.
+enum class Method {
+  Paper,   ///< section 4.2/4.3 via the re-immobilizing configuration q' (with MATH.md's fixes)
+  Direct,  ///< checks each disc motion directly against the ICS criterion (no q' needed)
+};
+const char* to_string(Method m);
+
+struct Options {
+  Method method = Method::Direct;
+  /// Closing moves stop this far (relative to the polygon's diameter) short of immobilization.
+  double slack = 1e-9;
+  /// Kernel overlap tolerance (relative to the diameter).
+  double overlap_tolerance = kernel::kDefaultOverlapTolerance;
+  /// Bisections stop at this relative width.
+  double bisection_tolerance = 1e-10;
+  /// Every planned motion is shortened by this relative amount below its computed maximum.
+  double safety = 1e-6;
+  /// Capture opens the grasp to this fraction of MaxICS (1 would be a critical cage).
+  double capture_fraction = 0.98;
+};
+
+/// One straight move of one disc.
+struct Step {
+  int disc = 0;
+  Vec2 to = Vec2::Zero();
+  std::string label;
+  Pose object_pose;  ///< expected nominal pose after the step
+  bool approach = false;
+};
+
+struct Plan {
+  Scene start;  ///< the state before step 0
+  std::vector<Step> steps;
+  /// Disc centres after all steps.
+  std::array<Vec2, 3> final_discs() const;
+};
+
+/// The plan in the normative file format (numbers with 17 significant digits).
+io::PlanSpec to_plan_spec(const Plan& plan);
+
+}  // namespace ics::planner
