@@ -35,9 +35,9 @@ std::vector<Candidate> candidate_events(const CageFamily& fam) {
   auto on_contact_curve = [&](double theta, int c, const char* source) {
     const double ct = std::cos(theta), st = std::sin(theta);
     const double b = fam.psi.b.at(ct, st);
-    // Only the physical branch (b > 0), where the feasible region grows with delta, can be
-    // where a violation first enters it; on the other branch the region recedes.
-    if (!(b > 0.0)) return;
+    // Both branches count: a violation can enter through a receding boundary too (closing
+    // moves; regression test "closing moves from loose cages").
+    if (b == 0.0) return;  // an asymptote: never on the contact curve
     const double delta = -fam.psi.a.at(ct, st) / b;
     CageEvent ev;
     ev.source = source;

@@ -184,3 +184,30 @@ TEST_CASE("MaxICS errors: closing direction, not caged, bad disc, zero direction
   rect.discs = {Vec2(1, -0.1), Vec2(2.1, 0.5), Vec2(1, 1.1)};
   CHECK(max_ics(rect, 0, Vec2(0, -1)).status == MaxIcsStatus::NotSpanning);
 }
+
+TEST_CASE("regression: closing moves from loose cages (violations entering through a receding boundary)",
+          "[max_ics][property]") {
+  // Found by the planner's oracle test: a rotation's closing move was declared caged although
+  // the enclosure broke half way; the candidate filter had dropped contact-curve events on the
+  // receding branch.
+  std::mt19937 rng(607);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int checked = 0;
+  for (const Instance& in : random_instances(608, 24, 0.02 * (rng() % 2))) {
+    const MaxIcsResult open = max_ics(in.scene, in.k, in.dir);
+    REQUIRE(open.status == MaxIcsStatus::Ok);
+    // Loosen one disc, then close another one along a random closing direction.
+    Scene loose = in.scene;
+    loose.discs[in.k] += 0.6 * open.max_ics * in.dir.normalized();
+    const int c = (in.k + 1 + static_cast<int>(rng() % 2)) % 3;
+    const Vec2 inward = rotate(in.scene.object_pose.theta, inward_normal(in.scene.polygon, in.scene.contact_edges[c]));
+    const Vec2 dir = rotate(0.8 * U(rng), inward);
+    const MaxIcsResult r = max_ics(loose, c, dir);
+    if (r.status != MaxIcsStatus::Ok) continue;
+    const double bf = ics::oracle::brute_force_max_ics(loose, c, dir.normalized());
+    INFO("event " << r.event.source << " kind " << static_cast<int>(r.event.kind));
+    CHECK(r.max_ics == Approx(bf).epsilon(1e-6));
+    ++checked;
+  }
+  CHECK(checked >= 15);
+}

@@ -64,30 +64,6 @@ SliceGeometry slice_geometry(const Scene& s, const std::array<Vec2, 3>& q, doubl
 
 namespace {
 
-/// Feasible arc containing theta0 (or an empty optional): grow by steps, refine by bisection.
-bool arc_around(const Scene& s, const std::array<Vec2, 3>& q, double theta0, double& lo, double& hi) {
-  if (!slice_geometry(s, q, theta0).feasible) return false;
-  auto edge_of = [&](double dirn) {
-    double step = 1e-3, inside = 0.0;
-    while (inside < 2 * kPi) {
-      const double next = inside + step;
-      if (!slice_geometry(s, q, theta0 + dirn * next).feasible) {
-        double a = inside, b = next;
-        for (int it = 0; it < 60; ++it) {
-          const double m = 0.5 * (a + b);
-          (slice_geometry(s, q, theta0 + dirn * m).feasible ? a : b) = m;
-        }
-        return a;
-      }
-      inside = next;
-    }
-    return 2 * kPi;
-  };
-  hi = theta0 + edge_of(+1);
-  lo = theta0 - edge_of(-1);
-  return true;
-}
-
 double min_margin_on(const Scene& s, const std::array<Vec2, 3>& q, double lo, double hi) {
   const int n = 400;
   double best = INFINITY;
@@ -118,17 +94,113 @@ double min_margin_on(const Scene& s, const std::array<Vec2, 3>& q, double lo, do
 
 }  // namespace
 
+namespace {
+/// Slack of line 2 at the crossing of lines 0 and 1 (>= 0: the slice is non-empty).
+double third_line_slack(const Scene& s, const std::array<Vec2, 3>& q, double theta) {
+  std::array<Vec2, 3> N;
+  std::array<double, 3> h;
+  std::array<Edge, 3> E;
+  for (int i = 0; i < 3; ++i) {
+    E[i] = edge(s, i);
+    N[i] = rot(theta, E[i].n);
+    h[i] = N[i].dot(q[i]) - (E[i].n.dot(E[i].a) - s.disc_radius);
+  }
+  const double det = cross(N[0], N[1]);
+  const Vec2 t((h[0] * N[1].y() - h[1] * N[0].y()) / det, (N[0].x() * h[1] - N[1].x() * h[0]) / det);
+  return (E[2].n.dot(E[2].a) - s.disc_radius) - N[2].dot(q[2] - t);
+}
+
+double argmax_slack(const Scene& s, const std::array<Vec2, 3>& q) {
+  const int n = 256;
+  double best = -INFINITY, bt = 0;
+  for (int i = 0; i < n; ++i) {
+    const double th = -kPi + 2 * kPi * i / n;
+    const double v = third_line_slack(s, q, th);
+    if (v > best) best = v, bt = th;
+  }
+  double a = bt - 2 * kPi / n, b = bt + 2 * kPi / n;
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  for (int it = 0; it < 100; ++it) {
+    const double c = b - g * (b - a), d = a + g * (b - a);
+    if (third_line_slack(s, q, c) > third_line_slack(s, q, d)) b = d;
+    else a = c;
+  }
+  return 0.5 * (a + b);
+}
+}  // namespace
+
+bool feasible_arc(const Scene& s, const std::array<Vec2, 3>& q, double& lo, double& hi, double point_tol) {
+  const double top = argmax_slack(s, q);
+  const double vmax = third_line_slack(s, q, top);
+  if (vmax < -point_tol) return false;
+  if (vmax <= 0) {
+    lo = hi = top;
+    return true;
+  }
+  auto end = [&](double dir) {
+    double in = 0, out = kPi;
+    if (third_line_slack(s, q, top + dir * out) >= 0) return out;
+    for (int it = 0; it < 200 && out - in > 1e-15; ++it) {
+      const double m = 0.5 * (in + out);
+      (third_line_slack(s, q, top + dir * m) >= 0 ? in : out) = m;
+    }
+    return in;
+  };
+  hi = top + end(+1);
+  lo = top - end(-1);
+  return true;
+}
+
+double min_margin(const Scene& s, const std::array<Vec2, 3>& q, double lo, double hi) {
+  if (hi - lo < 1e-14) return slice_geometry(s, q, lo).margin;
+  return min_margin_on(s, q, lo, hi);
+}
+
+bool move_caged(const Scene& s, std::array<Vec2, 3> q, int k, const Vec2& to, int samples, double margin_tol,
+                double point_tol, double* smallest) {
+  const Vec2 from = q[k];
+  double worst = INFINITY;
+  bool ok = true;
+  for (int i = 0; i <= samples; ++i) {
+    q[k] = from + (to - from) * (static_cast<double>(i) / samples);
+    double lo, hi;
+    if (!feasible_arc(s, q, lo, hi, point_tol)) {
+      ok = false;
+      worst = -INFINITY;
+      break;
+    }
+    const double m = min_margin(s, q, lo, hi);
+    worst = std::min(worst, m);
+    if (m < -margin_tol) ok = false;
+  }
+  if (smallest) *smallest = worst;
+  return ok;
+}
+
+kernel::Pose immobilized_pose(const Scene& s, const std::array<Vec2, 3>& q) {
+  const double th = argmax_slack(s, q);
+  std::array<Vec2, 3> N;
+  std::array<double, 3> h;
+  for (int i = 0; i < 2; ++i) {
+    const Edge E = edge(s, i);
+    N[i] = rot(th, E.n);
+    h[i] = N[i].dot(q[i]) - (E.n.dot(E.a) - s.disc_radius);
+  }
+  const double det = cross(N[0], N[1]);
+  return {(h[0] * N[1].y() - h[1] * N[0].y()) / det, (N[0].x() * h[1] - N[1].x() * h[0]) / det, th};
+}
+
 double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double step_rel, double rel_tol) {
   double diam = 0;
   for (auto& a : s.polygon)
     for (auto& b : s.polygon) diam = std::max(diam, (a - b).norm());
-  auto broken = [&](double delta, double* theta_hint) {
+  auto broken = [&](double delta, double* theta_hint) -> bool {
     std::array<Vec2, 3> q = s.discs;
     q[k] += delta * dir;
     double lo, hi;
-    if (!arc_around(s, q, *theta_hint, lo, hi)) return true;
+    if (!feasible_arc(s, q, lo, hi)) return true;
     *theta_hint = 0.5 * (lo + hi);
-    return min_margin_on(s, q, lo, hi) < 0;
+    return min_margin(s, q, lo, hi) < 0;
   };
   double hint = s.object_pose.theta;
   // An immobilizing start has a one-point arc that sampling cannot find: start just above it.

@@ -23,6 +23,25 @@ struct SliceGeometry {
 };
 SliceGeometry slice_geometry(const Scene& s, const std::array<Vec2, 3>& discs, double theta);
 
+/// The feasible arc [lo, hi] of a configuration, found by maximising the slack of the third
+/// contact line at the crossing of the first two (sampling + golden section) and bisecting to
+/// both ends. A maximum >= -point_tolerance counts as a one-point arc. False when empty.
+bool feasible_arc(const Scene& s, const std::array<Vec2, 3>& discs, double& lo, double& hi,
+                  double point_tolerance = 0.0);
+
+/// Smallest enclosure margin over the orientations [lo, hi] (sampling + golden section).
+double min_margin(const Scene& s, const std::array<Vec2, 3>& discs, double lo, double hi);
+
+/// Whether the straight move of disc k from discs[k] to `to` keeps the object caged, checked
+/// at `samples` + 1 evenly spaced positions (arc non-empty, enclosure margin >= -margin_tol).
+/// Writes the smallest margin met.
+bool move_caged(const Scene& s, std::array<Vec2, 3> discs, int k, const Vec2& to, int samples, double margin_tol,
+                double point_tolerance, double* smallest = nullptr);
+
+/// The pose at which the discs immobilize the object: the orientation where the slice is
+/// largest (a point), and the crossing of the first two lines there.
+kernel::Pose immobilized_pose(const Scene& s, const std::array<Vec2, 3>& discs);
+
 /// Brute-force MaxICS of disc k along unit dir: the arc is grown from the object's
 /// orientation by stepping and bisection, margins are minimised by sampling and golden
 /// section, and delta is scanned then bisected to a relative width rel_tol. Returns -1 when the start is not caged.
