@@ -27,6 +27,7 @@ add_compile_options(-Wall -Wextra)
 add_subdirectory(kernel)
 add_subdirectory(io)
 add_subdirectory(planner)
+add_subdirectory(certify)
 add_subdirectory(apps)
 
 if(ICS_BUILD_TESTS)

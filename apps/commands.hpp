@@ -30,6 +30,7 @@ namespace ics::apps {
 /// MaxICS table of the paper's grasp (printed when `print`), and its two pictures in out_dir.
 nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bool print);
 void add_planner_commands(CLI::App& app, std::function<int()>& action);
+void add_certify_commands(CLI::App& app, std::function<int()>& action);
 /// Writes an output file the user named: refuses to replace an existing file unless `force`,
 /// and never writes over one of the inputs.
 void write_output(const std::string& path, const std::string& text, bool force, const std::vector<std::string>& inputs);

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "ics/io/scene_io.hpp"
 #include "ics/kernel/max_ics.hpp"
@@ -105,6 +106,30 @@ k::MaxIcsResult checked_max_ics(const k::Scene& s, int disc, const k::Vec2& dir,
   return r;
 }
 
+int run_exact_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, int digits) {
+  const io::SceneSpec spec = io::load_scene(path);
+  const size_t comma = dir_text.find(',');
+  if (comma == std::string::npos || dir_text.find(',', comma + 1) != std::string::npos)
+    throw UsageError("--dir: expected DX,DY, got \"" + dir_text + "\"");
+  const io::Number dx = io::parse_number(dir_text.substr(0, comma), "--dir");
+  const io::Number dy = io::parse_number(dir_text.substr(comma + 1), "--dir");
+  const certify::ExactMaxIcs r = certify::exact_max_ics(spec, disc, dx, dy, digits);
+  if (as_json) {
+    json j{{"max_ics", r.value}, {"interval", {r.lo, r.hi}}, {"event", {{"kind", r.event}}}, {"digits", digits},
+           {"arithmetic", "exact"}};
+    if (r.i >= 0) {
+      j["event"]["pair"] = {r.i, r.j};
+      j["event"]["edge_end"] = r.end;
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("MaxICS = %s (exact, in [%s, %s])\nevent: %s", r.value.c_str(), r.lo.c_str(), r.hi.c_str(), r.event.c_str());
+    if (r.i >= 0) std::printf(" of the line of disc %d on the edge of disc %d, end %d", r.j, r.i, r.end);
+    std::printf("\n");
+  }
+  return 0;
+}
+
 int run_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, double tol) {
   const k::Scene s = load_kernel_scene(path, tol);
   const auto d = parse_tuple(dir_text, 2, "--dir");
@@ -188,8 +213,8 @@ nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bo
 void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
     std::string scene, dir, out = "curves.svg", demo_out = "demo-out";
-    int disc = 0;
-    bool json = false;
+    int disc = 0, digits = 30;
+    bool json = false, exact = false;
     double tol = k::kDefaultOverlapTolerance, radius = 0.0;
   };
   auto o = std::make_shared<Opts>();
@@ -200,7 +225,14 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   mx->add_option("--dir", o->dir, "direction DX,DY (normalised)")->required();
   mx->add_flag("--json", o->json, "print one JSON object");
   mx->add_option("--tolerance", o->tol, "overlap tolerance relative to the polygon's diameter (default 1e-9)");
-  mx->callback([o, &action] { action = [o] { return run_maxics(o->scene, o->disc, o->dir, o->json, o->tol); }; });
+  mx->add_flag("--exact", o->exact, "exact arithmetic: an isolating interval of MaxICS (no tolerance)");
+  mx->add_option("--digits", o->digits, "significant digits of the exact value (default 30)");
+  mx->callback([o, &action] {
+    action = [o] {
+      return o->exact ? run_exact_maxics(o->scene, o->disc, o->dir, o->json, o->digits)
+                      : run_maxics(o->scene, o->disc, o->dir, o->json, o->tol);
+    };
+  });
 
   auto* cv = app.add_subcommand("curves", "plot the contact and critical curves in (theta, delta)");
   cv->add_option("scene", o->scene, "scene file")->required();

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   ics::apps::add_kernel_commands(app, action);
   ics::apps::add_planner_commands(app, action);
+  ics::apps::add_certify_commands(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,136 @@
+// `ics certify`: exact verdicts for plans, and the same checks in floating point with --fp.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "ics/certify/certify.hpp"
+#include "ics/io/error.hpp"
+#include "ics/io/plan_io.hpp"
+#include "ics/kernel/max_ics.hpp"
+
+namespace ics::apps {
+namespace k = ics::kernel;
+namespace ce = ics::certify;
+using json = nlohmann::ordered_json;
+
+namespace {
+
+json witness_json(const ce::Witness& w) {
+  json j{{"kind", w.kind}, {"s", w.s}, {"disc_position", {w.disc_x, w.disc_y}}, {"theta", w.theta}, {"amount", w.amount}};
+  if (w.i >= 0) {
+    j["pair"] = {w.i, w.j};
+    j["edge_end"] = w.end;
+    j["vertex"] = w.vertex;
+  }
+  return j;
+}
+
+/// Floating-point verdicts per step (kernel, with its tolerance): "certified" or "refuted".
+std::vector<std::string> fp_verdicts(const io::PlanSpec& plan, std::string* start) {
+  const k::Scene s = io::to_kernel(plan.scene);
+  std::vector<std::string> out;
+  const double tol = k::kDefaultOverlapTolerance * k::diameter(s.polygon);
+  const auto frame = k::make_cage_frame(s);
+  std::array<k::Vec2, 3> q = s.discs;
+  double theta = s.object_pose.theta;
+  bool caged_seen = false;
+  *start = "certified";
+  for (const auto& st : plan.steps) {
+    const k::Vec2 to(st.to[0].value, st.to[1].value);
+    std::string v = "certified";
+    if (st.approach) {
+      if (k::segment_polygon_distance(s.polygon, s.object_pose, q[st.disc], to) < s.disc_radius) v = "refuted";
+    } else {
+      if (!caged_seen) {
+        caged_seen = true;
+        const k::EnclosureCheck chk = k::check_enclosure(k::cage_family(*frame, q), 0.0, tol);
+        if (!chk.caged()) *start = "refuted";
+      }
+      const double len = (to - q[st.disc]).norm();
+      if (len > 0) {
+        const k::MaxIcsResult r = k::max_ics(*frame, q, theta, st.disc, (to - q[st.disc]) / len, tol);
+        if (r.status != k::MaxIcsStatus::Ok || r.max_ics < len) v = "refuted";
+      }
+    }
+    q[st.disc] = to;
+    if (st.object_pose) theta = st.object_pose->at(2).value;
+    out.push_back(v);
+  }
+  return out;
+}
+
+int run_certify(const std::string& path, bool as_json, bool fp) {
+  const io::PlanSpec plan = io::load_plan(path);
+  const ce::Report rep = ce::certify_plan(plan);
+  std::vector<std::string> fpv;
+  std::string fp_start;
+  if (fp) fpv = fp_verdicts(plan, &fp_start);
+  int fp_differs = 0;
+  json steps = json::array();
+  for (const auto& s : rep.steps) {
+    json j{{"index", s.index}, {"approach", s.approach}, {"verdict", ce::to_string(s.verdict)}};
+    j["min_margin"] = std::isfinite(s.min_margin) ? json(s.min_margin) : json(nullptr);
+    if (!s.approach) {
+      j["min_slack"] = std::isfinite(s.min_slack) ? json(s.min_slack) : json(nullptr);
+      j["cells"] = s.cells;
+      j["cross_checked"] = s.cross_checked;
+    }
+    if (s.pose_outside_bound) j["pose_outside_bound"] = *s.pose_outside_bound;
+    j["witness"] = s.witness ? witness_json(*s.witness) : json(nullptr);
+    if (fp) {
+      const std::string& v = fpv[s.index];
+      j["fp_verdict"] = v;
+      const bool exact_ok = s.verdict != ce::Verdict::Refuted;
+      if ((v == "certified") != exact_ok) ++fp_differs;
+    }
+    steps.push_back(j);
+  }
+  const int status = rep.verdict == ce::Verdict::Certified ? 0 : rep.verdict == ce::Verdict::Critical ? 3 : 1;
+  if (as_json) {
+    json j{{"verdict", ce::to_string(rep.verdict)},
+           {"first_failure", rep.first_failure ? json(*rep.first_failure) : json(nullptr)},
+           {"start", ce::to_string(rep.start)}};
+    if (rep.start_witness) j["start_witness"] = witness_json(*rep.start_witness);
+    j["arithmetic"] = "exact (CORE::Expr, CGAL exact kernel, MPFI)";
+    if (fp) {
+      j["fp_start"] = fp_start;
+      j["fp_disagreements"] = fp_differs;
+    }
+    j["steps"] = steps;
+    std::cout << j.dump(2) << "\n";
+    return status;
+  }
+  std::printf("%s: %s", path.c_str(), ce::to_string(rep.verdict));
+  if (rep.first_failure) std::printf(" (first failure at step %d)", *rep.first_failure);
+  std::printf(" -- %zu steps, start %s\n", rep.steps.size(), ce::to_string(rep.start));
+  for (const auto& s : rep.steps) {
+    if (s.verdict == ce::Verdict::Certified && !(fp && fpv[s.index] == "refuted")) continue;
+    std::printf("  step %d: %s", s.index, ce::to_string(s.verdict));
+    if (s.witness)
+      std::printf(" (%s at s = %.6g, disc at (%.9g, %.9g), theta = %.6g, by %.3g)", s.witness->kind.c_str(),
+                  s.witness->s, s.witness->disc_x, s.witness->disc_y, s.witness->theta, s.witness->amount);
+    if (fp) std::printf(" [floating point: %s]", fpv[s.index].c_str());
+    std::printf("\n");
+  }
+  if (fp) std::printf("floating point disagrees with exact on %d step(s)\n", fp_differs);
+  return status;
+}
+
+}  // namespace
+
+void add_certify_commands(CLI::App& app, std::function<int()>& action) {
+  struct Opts {
+    std::string plan;
+    bool json = false, fp = false;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* c = app.add_subcommand("certify", "decide exactly whether a plan keeps the object caged at every instant");
+  c->add_option("plan", o->plan, "plan file (ics-plan/1)")->required();
+  c->add_flag("--json", o->json, "print one JSON object");
+  c->add_flag("--fp", o->fp, "also make the checks in floating point and report where they differ");
+  c->footer("Exit status: 0 certified, 3 critical (caged with zero margin), 1 refuted, 2 invalid input.");
+  c->callback([o, &action] { action = [o] { return run_certify(o->plan, o->json, o->fp); }; });
+}
+
+}  // namespace ics::apps

@@ -1,0 +1,70 @@
+// Exact certification of plans and exact MaxICS: every decision in exact arithmetic (no CGAL types here).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ics/io/plan_io.hpp"
+
+namespace ics::certify {
+
+enum class Verdict {
+  Certified,  ///< caged at every instant, with positive margin
+  Critical,   ///< caged at every instant, but some margin reaches exactly zero
+  Refuted,    ///< not caged at some instant (a witness says where)
+};
+const char* to_string(Verdict v);
+
+/// Where and why a step fails (approximations of exact values, for people).
+struct Witness {
+  std::string kind;           ///< "crossing", "empty-slice", "collision", "not-in-cage"
+  double s = 0.0;             ///< fraction of the step's segment
+  double disc_x = 0.0, disc_y = 0.0;
+  double theta = 0.0;         ///< object orientation at the failure
+  int i = -1, j = -1, end = -1;  ///< crossing of disc j's line on disc i's edge, past edge end `end`
+  int vertex = -1;            ///< the polygon vertex of that edge end
+  double amount = 0.0;        ///< how far past (a length): overshoot, penetration or distance
+};
+
+struct StepReport {
+  int index = 0;
+  bool approach = false;
+  Verdict verdict = Verdict::Certified;
+  /// Smallest enclosure margin (a length) among the exactly evaluated points of the step.
+  double min_margin = 0.0;
+  /// Smallest slice size max psi (a length; 0: the object is immobilized) at those points.
+  double min_slack = 0.0;
+  std::optional<Witness> witness;
+  /// Rigorous upper bound on how far the recorded object_pose lies outside the exact cage
+  /// slice after the step (0: inside), when the step records a pose.
+  std::optional<double> pose_outside_bound;
+  int cells = 0;  ///< cells of the motion parameter examined
+  bool cross_checked = false;  ///< the arrangement test of the segments agreed at the samples
+};
+
+struct Report {
+  Verdict verdict = Verdict::Certified;
+  std::optional<int> first_failure;
+  std::vector<StepReport> steps;
+  /// The start (after the approach steps): the nominal pose is inside the ICS region.
+  Verdict start = Verdict::Certified;
+  std::optional<Witness> start_witness;
+  std::string note;
+};
+
+/// Certifies a plan as written. Throws io::InputError for invalid plans (exit status 2).
+Report certify_plan(const io::PlanSpec& plan);
+
+/// Exact MaxICS of disc k along (dx, dy) (normalised exactly): an isolating interval with
+/// rational end points of relative width below 10^-digits.
+struct ExactMaxIcs {
+  std::string value;       ///< decimal with `digits` significant digits
+  std::string lo, hi;      ///< the interval's end points as decimals
+  std::string event;       ///< which condition ends the cage
+  int i = -1, j = -1, end = -1;
+  double value_double = 0.0;
+};
+ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits);
+
+}  // namespace ics::certify

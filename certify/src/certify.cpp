@@ -1,0 +1,486 @@
+// Plan certification and exact MaxICS: cells of the motion parameter with exact signs in each,
+// MPFI intervals for the transcendental pose angles. No double arithmetic decides a verdict.
+#include <mpfi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+#include "exact.hpp"
+#include "ics/certify/certify.hpp"
+#include "ics/io/error.hpp"
+
+namespace ics::certify {
+using namespace exact;
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Certified: return "certified";
+    case Verdict::Critical: return "critical";
+    case Verdict::Refuted: return "refuted";
+  }
+  return "?";
+}
+
+namespace {
+
+Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+
+// --- rigorous interval arithmetic (MPFI) for the angle of a pose ------------------------------
+class Iv {
+ public:
+  static mpfr_prec_t& precision() {
+    static thread_local mpfr_prec_t p = 64;
+    return p;
+  }
+  Iv() : v_(std::make_shared<Holder>()) {}
+  explicit Iv(const Q& q) : Iv() { mpfi_set_q(v_->v, q.get_mp()); }
+  friend Iv operator+(const Iv& a, const Iv& b) { Iv r; mpfi_add(r.v_->v, a.v_->v, b.v_->v); return r; }
+  friend Iv operator-(const Iv& a, const Iv& b) { Iv r; mpfi_sub(r.v_->v, a.v_->v, b.v_->v); return r; }
+  friend Iv operator*(const Iv& a, const Iv& b) { Iv r; mpfi_mul(r.v_->v, a.v_->v, b.v_->v); return r; }
+  friend Iv operator/(const Iv& a, const Iv& b) { Iv r; mpfi_div(r.v_->v, a.v_->v, b.v_->v); return r; }
+  static Iv sqrt(const Iv& a) { Iv r; mpfi_sqrt(r.v_->v, a.v_->v); return r; }
+  static Iv cos(const Iv& a) { Iv r; mpfi_cos(r.v_->v, a.v_->v); return r; }
+  static Iv sin(const Iv& a) { Iv r; mpfi_sin(r.v_->v, a.v_->v); return r; }
+  static Iv min(const Iv& a, const Iv& b) {
+    Iv r;  // [min of lower ends, min of upper ends]
+    mpfr_t lo, hi, x;
+    mpfr_inits2(precision(), lo, hi, x, (mpfr_ptr)0);
+    mpfi_get_left(lo, a.v_->v), mpfi_get_left(x, b.v_->v), mpfr_min(lo, lo, x, MPFR_RNDD);
+    mpfi_get_right(hi, a.v_->v), mpfi_get_right(x, b.v_->v), mpfr_min(hi, hi, x, MPFR_RNDU);
+    mpfi_interv_fr(r.v_->v, lo, hi);
+    mpfr_clears(lo, hi, x, (mpfr_ptr)0);
+    return r;
+  }
+  int sign() const {  // 0: undecided at this precision
+    if (mpfi_is_strictly_pos(v_->v)) return 1;
+    if (mpfi_is_strictly_neg(v_->v)) return -1;
+    return 0;
+  }
+  double lower() const { mpfr_t x; mpfr_init2(x, 64); mpfi_get_left(x, v_->v); double d = mpfr_get_d(x, MPFR_RNDD); mpfr_clear(x); return d; }
+  double upper() const { mpfr_t x; mpfr_init2(x, 64); mpfi_get_right(x, v_->v); double d = mpfr_get_d(x, MPFR_RNDU); mpfr_clear(x); return d; }
+  double mid() const { return 0.5 * (lower() + upper()); }
+
+ private:
+  struct Holder {
+    mpfi_t v;
+    Holder() { mpfi_init2(v, precision()); }
+    ~Holder() { mpfi_clear(v); }
+  };
+  std::shared_ptr<Holder> v_;
+};
+
+/// Runs `f` at rising precision until it returns a decided sign (or 16384 bits: 0).
+template <class F>
+int decide(F f) {
+  for (mpfr_prec_t p = 64; p <= (1 << 14); p *= 2) {
+    Iv::precision() = p;
+    const int s = f();
+    if (s != 0) {
+      Iv::precision() = 64;
+      return s;
+    }
+  }
+  Iv::precision() = 64;
+  return 0;
+}
+
+struct Pose3 {
+  Q x, y, theta;
+};
+
+/// g_i at the pose: clearance of disc i from edge i's grown line (a length; >= 0 is outside).
+Iv pose_gap(const Frame& f, const QPoint& qi, int i, const Pose3& p) {
+  const Iv th(p.theta), c = Iv::cos(th), s = Iv::sin(th);
+  const size_t n = f.vertices.size();
+  const QPoint& A = f.vertices[f.edges[i]];
+  const QPoint& B = f.vertices[(f.edges[i] + 1) % n];
+  const Q nx = A[1] - B[1], ny = B[0] - A[0];
+  const Iv len = Iv::sqrt(Iv(nx * nx + ny * ny));
+  const Iv rx = c * Iv(nx) - s * Iv(ny), ry = s * Iv(nx) + c * Iv(ny);
+  return (Iv(nx * A[0] + ny * A[1]) + rx * Iv(p.x - qi[0]) + ry * Iv(p.y - qi[1])) / len - Iv(f.radius);
+}
+
+/// Sign of g_i at the pose, decided exactly (theta = 0) or by intervals; 2 when the intervals
+/// cannot decide at 16384 bits (never taken as inside).
+int pose_gap_sign(const Frame& f, const QPoint& qi, int i, const Pose3& p, double* approx) {
+  if (p.theta == Q(0)) {
+    const Ex g = f.D[i] / f.len[i] + (f.N[i].x * (Ex(p.x) - Ex(qi[0])) + f.N[i].y * (Ex(p.y) - Ex(qi[1]))) / f.len[i];
+    *approx = g.doubleValue();
+    return g.sign();
+  }
+  const int sg = decide([&] {
+    const Iv g = pose_gap(f, qi, i, p);
+    *approx = g.mid();
+    return g.sign();
+  });
+  return sg == 0 ? 2 : sg;
+}
+
+/// Squared distance from point p to segment [u, v] in intervals (sound: covers every branch
+/// the interval of the projection parameter allows).
+Iv point_segment_d2(const Iv& px, const Iv& py, const Iv& ux, const Iv& uy, const Iv& vx, const Iv& vy) {
+  const Iv dx = vx - ux, dy = vy - uy, wx = px - ux, wy = py - uy;
+  const Iv L2 = dx * dx + dy * dy, t = (wx * dx + wy * dy) / L2;
+  const Iv du = wx * wx + wy * wy, dv = (px - vx) * (px - vx) + (py - vy) * (py - vy);
+  const Iv perp = du - t * t * L2;
+  // The distance is the smallest of the three where each applies; min of all three is a sound
+  // lower bound and perp is exact when t in [0,1]; we need both bounds, so use the min of the
+  // applicable ones: all three always bound the true distance from below except perp outside.
+  Iv best = Iv::min(du, dv);
+  if (t.sign() > 0 && (Iv(Q(1)) - t).sign() > 0) best = Iv::min(best, perp);
+  else if (t.sign() == 0 || (Iv(Q(1)) - t).sign() == 0) best = Iv::min(best, Iv::min(perp, perp));
+  return best;
+}
+
+/// Clearance of the disc path [a, b] from the object at pose p: sign of dist - r
+/// (1 clear, -1 hits, 0 touching or undecided).
+int approach_clearance(const Frame& f, const QPoint& a, const QPoint& b, const Pose3& p, double* dist) {
+  return decide([&] {
+    const Iv th(p.theta), c = Iv::cos(th), s = Iv::sin(th);
+    const Iv X(p.x), Y(p.y);
+    const size_t n = f.vertices.size();
+    std::vector<Iv> wx, wy;
+    for (const auto& v : f.vertices) {
+      wx.push_back(c * Iv(v[0]) - s * Iv(v[1]) + X);
+      wy.push_back(s * Iv(v[0]) + c * Iv(v[1]) + Y);
+    }
+    const Iv ax(a[0]), ay(a[1]), bx(b[0]), by(b[1]);
+    // Inside the polygon or crossing an edge: distance 0.
+    int inside = 1;
+    for (size_t e = 0; e < n; ++e) {
+      const Iv ex = wx[(e + 1) % n] - wx[e], ey = wy[(e + 1) % n] - wy[e];
+      const Iv cr = ex * (ay - wy[e]) - ey * (ax - wx[e]);
+      if (cr.sign() < 0) inside = 0;
+      if (cr.sign() == 0) inside = -1;
+    }
+    if (inside == 1) {
+      *dist = 0;
+      return -1;
+    }
+    Iv best = point_segment_d2(ax, ay, wx[0], wy[0], wx[1 % n], wy[1 % n]);
+    for (size_t e = 0; e < n; ++e) {
+      const size_t g = (e + 1) % n;
+      best = Iv::min(best, point_segment_d2(ax, ay, wx[e], wy[e], wx[g], wy[g]));
+      best = Iv::min(best, point_segment_d2(bx, by, wx[e], wy[e], wx[g], wy[g]));
+      best = Iv::min(best, point_segment_d2(wx[e], wy[e], ax, ay, bx, by));
+      // Proper crossing of the path and the edge.
+      const Iv d1 = (bx - ax) * (wy[e] - ay) - (by - ay) * (wx[e] - ax);
+      const Iv d2 = (bx - ax) * (wy[g] - ay) - (by - ay) * (wx[g] - ax);
+      const Iv d3 = (wx[g] - wx[e]) * (ay - wy[e]) - (wy[g] - wy[e]) * (ax - wx[e]);
+      const Iv d4 = (wx[g] - wx[e]) * (by - wy[e]) - (wy[g] - wy[e]) * (bx - wx[e]);
+      if (d1.sign() * d2.sign() < 0 && d3.sign() * d4.sign() < 0) {
+        *dist = 0;
+        return -1;
+      }
+    }
+    const Iv margin = best - Iv(f.radius) * Iv(f.radius);
+    *dist = std::sqrt(std::max(0.0, best.mid()));
+    return margin.sign();
+  });
+}
+
+Q rational_of_double(double d) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", d);
+  std::string s(buf);
+  if (s.find_first_of("ni") != std::string::npos) return Q(0);
+  return rational(s);
+}
+
+/// Cells of the motion parameter over (a, b) and the exact points to evaluate.
+struct Cells {
+  std::vector<Root> roots;
+  std::vector<Q> points;  ///< a, b (when closed), one sample per cell, rational roots
+  std::vector<int> cell_of_point;  ///< for samples: the index of the root cluster below (-1: none)
+};
+
+Cells make_cells(const std::vector<Candidate>& cands, const Q& a, const Q& b, bool include_b) {
+  Cells c;
+  c.roots = isolate_roots(cands, a, b);
+  // Clusters: overlapping intervals (equal roots) merge.
+  std::vector<std::pair<Q, Q>> clusters;
+  std::vector<int> first_root;
+  for (size_t i = 0; i < c.roots.size(); ++i) {
+    const Root& r = c.roots[i];
+    if (!clusters.empty() && r.lo <= clusters.back().second) {
+      clusters.back().second = std::max(clusters.back().second, r.hi);
+      continue;
+    }
+    clusters.push_back({r.lo, r.hi});
+    first_root.push_back(static_cast<int>(i));
+  }
+  c.points.push_back(a);
+  c.cell_of_point.push_back(-2);
+  Q prev = a;
+  for (size_t k = 0; k <= clusters.size(); ++k) {
+    const Q next = k < clusters.size() ? clusters[k].first : b;
+    if (prev < next) {
+      c.points.push_back((prev + next) / Q(2));
+      c.cell_of_point.push_back(k == 0 ? -1 : first_root[k - 1]);
+    }
+    if (k < clusters.size()) {
+      if (clusters[k].first == clusters[k].second) {
+        c.points.push_back(clusters[k].first);  // a rational root: evaluated exactly
+        c.cell_of_point.push_back(-3);
+      }
+      prev = clusters[k].second;
+    }
+  }
+  if (include_b) {
+    c.points.push_back(b);
+    c.cell_of_point.push_back(-4);
+  }
+  return c;
+}
+
+Witness crossing_witness(const Frame& f, const Evaluation& e, const Family& fam, const Q& s, const QPoint& from,
+                         const QPoint& to) {
+  Witness w;
+  w.s = s.doubleValue();
+  w.disc_x = (Ex(from[0]) + Ex(s) * (Ex(to[0]) - Ex(from[0]))).doubleValue();
+  w.disc_y = (Ex(from[1]) + Ex(s) * (Ex(to[1]) - Ex(from[1]))).doubleValue();
+  if (e.slack_sign < 0) {
+    w.kind = "empty-slice";
+    w.amount = -e.slack;
+    w.theta = e.arc_centre;
+    return w;
+  }
+  w.kind = "crossing";
+  w.theta = e.worst_theta;
+  const Condition& c = fam.condition[e.worst];
+  w.i = c.i, w.j = c.j, w.end = c.end;
+  w.vertex = static_cast<int>((f.edges[c.i] + c.end) % f.vertices.size());
+  w.amount = -e.margin;
+  return w;
+}
+
+/// Cross-checks the polynomial decision against the exact arrangement of the contact segments
+/// at a rational orientation near the arc's centre; throws on disagreement (a bug).
+bool cross_check(const Frame& f, const Family& fam, const std::array<QPoint, 3>& q0, int k, const QPoint& step,
+                 const Q& s, const Evaluation& e) {
+  if (e.arc == Evaluation::Empty) return false;
+  const Q t = rational_of_double(std::tan(0.5 * e.arc_centre));
+  const Q one(1);
+  const Ex c = Ex((one - t * t) / (one + t * t)), sn = Ex(Q(2) * t / (one + t * t));
+  const H ps{fam.psi.a.c0 + Ex(s) * fam.psi.b.c0, fam.psi.a.cc + Ex(s) * fam.psi.b.cc, fam.psi.a.cs + Ex(s) * fam.psi.b.cs};
+  if ((ps.c0 + ps.cc * c + ps.cs * sn).sign() < 0) return false;  // that orientation is off the arc
+  std::array<P2, 3> q;
+  for (int i = 0; i < 3; ++i) q[i] = expr(q0[i]);
+  if (k >= 0) q[k] = {Ex(q0[k][0]) + Ex(s) * Ex(step[0]), Ex(q0[k][1]) + Ex(s) * Ex(step[1])};
+  const auto by_segments = enclosure_by_segments(f, q, t);
+  const auto by_harmonics = enclosure_by_harmonics(fam, Ex(s), t);
+  if (by_segments != by_harmonics)
+    throw std::logic_error("internal: the arrangement test and the polynomial test disagree");
+  return true;
+}
+
+struct MotionResult {
+  Verdict verdict = Verdict::Certified;
+  double min_margin = INFINITY, min_slack = INFINITY;
+  std::optional<Witness> witness;
+  int cells = 0;
+  bool cross_checked = false;
+};
+
+/// Disc k moves from q[k] to `to`: decides the whole segment exactly.
+MotionResult certify_motion(const Frame& f, const std::array<QPoint, 3>& q, int k, const QPoint& to) {
+  MotionResult r;
+  const QPoint step{to[0] - q[k][0], to[1] - q[k][1]};
+  std::array<P2, 3> qe;
+  for (int i = 0; i < 3; ++i) qe[i] = expr(q[i]);
+  const Family fam = family(f, qe, k, expr(step));
+  const Cells cells = make_cells(candidates(fam), Q(0), Q(1), true);
+  r.cells = static_cast<int>(cells.points.size());
+  for (size_t p = 0; p < cells.points.size(); ++p) {
+    const Q& s = cells.points[p];
+    const Evaluation e = evaluate(fam, Ex(s));
+    r.min_slack = std::min(r.min_slack, e.slack);
+    Verdict v = Verdict::Certified;
+    if (e.slack_sign < 0 || e.margin_sign < 0) v = Verdict::Refuted;
+    else if (e.margin_sign == 0 || (e.slack_sign == 0 && s > Q(0))) v = Verdict::Critical;
+    if (e.slack_sign >= 0) r.min_margin = std::min(r.min_margin, e.margin);
+    if (v == Verdict::Refuted) {
+      r.verdict = v;
+      r.witness = crossing_witness(f, e, fam, s, q[k], to);
+      return r;
+    }
+    r.verdict = worse(r.verdict, v);
+    if (cells.cell_of_point[p] >= -1 && !r.cross_checked) r.cross_checked = cross_check(f, fam, q, k, step, s, e);
+  }
+  return r;
+}
+
+Pose3 pose_of(const std::array<io::Number, 3>& p) {
+  return {rational(p[0].text), rational(p[1].text), rational(p[2].text)};
+}
+
+}  // namespace
+
+Report certify_plan(const io::PlanSpec& plan) {
+  Report rep;
+  const Frame f = make_frame(plan.scene);
+  std::array<QPoint, 3> q = disc_centres(plan.scene);
+  const Pose3 nominal = pose_of(plan.scene.object_pose);
+  size_t i = 0;
+  // Approach steps: the moving disc keeps clear of the object at its nominal pose.
+  for (; i < plan.steps.size() && plan.steps[i].approach; ++i) {
+    const auto& st = plan.steps[i];
+    StepReport sr;
+    sr.index = static_cast<int>(i);
+    sr.approach = true;
+    const QPoint to{rational(st.to[0].text), rational(st.to[1].text)};
+    double dist = 0;
+    const int clear = approach_clearance(f, q[st.disc], to, nominal, &dist);
+    sr.min_margin = dist - f.radius.doubleValue();
+    if (clear <= 0) {
+      sr.verdict = Verdict::Refuted;
+      Witness w;
+      w.kind = clear < 0 ? "collision" : "undecided-collision";
+      w.disc_x = to[0].doubleValue(), w.disc_y = to[1].doubleValue();
+      w.amount = -sr.min_margin;
+      sr.witness = w;
+    }
+    q[st.disc] = to;
+    rep.steps.push_back(sr);
+    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    rep.verdict = worse(rep.verdict, sr.verdict);
+  }
+  const bool had_approach = i > 0;
+  // The start: the nominal pose lies in the cage, which is an ICS region.
+  {
+    std::array<P2, 3> qe;
+    for (int d = 0; d < 3; ++d) qe[d] = expr(q[d]);
+    const Family fam = family(f, qe, -1, {Ex(0), Ex(0)});
+    const Evaluation e = evaluate(fam, Ex(0));
+    Witness w;
+    bool inside = true;
+    double worst_gap = INFINITY;
+    for (int d = 0; d < 3; ++d) {
+      double g = 0;
+      const int sg = pose_gap_sign(f, q[d], d, nominal, &g);
+      worst_gap = std::min(worst_gap, g);
+      if (sg < 0) inside = false;  // 0: touching, the pose is on the cage's boundary: inside
+      if (sg == 2) rep.start = worse(rep.start, Verdict::Critical);
+    }
+    if (e.slack_sign < 0 || e.margin_sign < 0 || !inside) {
+      if (!had_approach)
+        throw io::InputError("steps", "the plan does not start caged and has no approach steps (" +
+                                          std::string(e.slack_sign < 0 ? "the discs overlap the object"
+                                                      : !inside    ? "the object is not between the discs"
+                                                                   : "the discs' slice is not an ICS region") +
+                                          ")");
+      rep.start = Verdict::Refuted;
+      w.kind = e.slack_sign < 0 ? "empty-slice" : !inside ? "not-in-cage" : "crossing";
+      w.amount = e.slack_sign < 0 ? -e.slack : !inside ? -worst_gap : -e.margin;
+      rep.start_witness = w;
+    } else if (e.margin_sign == 0) {
+      rep.start = worse(rep.start, Verdict::Critical);
+    }
+    rep.verdict = worse(rep.verdict, rep.start);
+    if (rep.start == Verdict::Refuted && !rep.first_failure) rep.first_failure = static_cast<int>(i);
+  }
+  // Caged steps.
+  for (; i < plan.steps.size(); ++i) {
+    const auto& st = plan.steps[i];
+    StepReport sr;
+    sr.index = static_cast<int>(i);
+    const QPoint to{rational(st.to[0].text), rational(st.to[1].text)};
+    const MotionResult m = certify_motion(f, q, st.disc, to);
+    sr.verdict = m.verdict;
+    sr.min_margin = m.min_margin;
+    sr.min_slack = m.min_slack;
+    sr.witness = m.witness;
+    sr.cells = m.cells;
+    sr.cross_checked = m.cross_checked;
+    q[st.disc] = to;
+    if (st.object_pose) {
+      // Information: how far the recorded pose is outside the exact slice.
+      double outside = 0;
+      const Pose3 p = pose_of(*st.object_pose);
+      for (int d = 0; d < 3; ++d) {
+        Iv::precision() = 128;
+        const Iv g = pose_gap(f, q[d], d, p);
+        outside = std::max(outside, -g.lower());
+      }
+      Iv::precision() = 64;
+      sr.pose_outside_bound = std::max(0.0, outside);
+    }
+    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    rep.verdict = worse(rep.verdict, sr.verdict);
+    rep.steps.push_back(sr);
+  }
+  return rep;
+}
+
+ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits) {
+  if (k < 0 || k > 2) throw io::InputError("--disc", "disc index " + std::to_string(k) + " out of range 0..2");
+  if (digits < 1 || digits > 1000) throw io::InputError("--digits", "must be between 1 and 1000");
+  const Frame f = make_frame(scene);
+  const std::array<QPoint, 3> q = disc_centres(scene);
+  const Q vx = rational(dx.text), vy = rational(dy.text);
+  if (vx == Q(0) && vy == Q(0)) throw io::InputError("--dir", "direction must be non-zero");
+  const Ex norm = sqrt(Ex(vx * vx + vy * vy));
+  const P2 unit{Ex(vx) / norm, Ex(vy) / norm};
+  std::array<P2, 3> qe;
+  for (int i = 0; i < 3; ++i) qe[i] = expr(q[i]);
+  const Family fam = family(f, qe, k, unit);
+  const Evaluation start = evaluate(fam, Ex(0));
+  if (start.slack_sign < 0)
+    throw io::InputError("discs", "the discs overlap the object exactly (by " + std::to_string(-start.slack) +
+                                      "): the exact slice is empty (the exact certifier has no tolerance)");
+  if (start.margin_sign < 0) throw io::InputError("discs", "not caged: the start configuration is not an ICS region");
+  // Every real root of the candidates lies below the Cauchy bound; take a safe rational above it.
+  const std::vector<Candidate> cands = candidates(fam);
+  double bound = 1.0;
+  for (const auto& c : cands) {
+    const int d = degree(c.poly);
+    if (d < 1) continue;
+    const double lead = std::abs(c.poly[d].doubleValue());
+    for (int i = 0; i < d; ++i) bound = std::max(bound, 1.0 + 2.0 * std::abs(c.poly[i].doubleValue()) / lead);
+  }
+  const Q B = rational_of_double(4.0 * bound + 1.0);
+  const Cells cells = make_cells(cands, Q(0), B, false);
+  bool seen_arc = start.arc != Evaluation::Point;
+  for (size_t p = 1; p < cells.points.size(); ++p) {
+    if (cells.cell_of_point[p] < -1) continue;  // exact root points: the cells decide
+    const Evaluation e = evaluate(fam, Ex(cells.points[p]));
+    const bool empty = e.slack_sign < 0;
+    if (empty && !seen_arc) throw io::InputError("--dir", "the grasp is immobilizing and this direction closes it");
+    if (!empty) seen_arc = true;
+    if (!(empty || e.margin_sign < 0)) continue;
+    const int ri = cells.cell_of_point[p];
+    ExactMaxIcs out;
+    if (ri < 0) {
+      out.value = out.lo = out.hi = "0";
+      out.event = "start";
+      return out;
+    }
+    Root root = cells.roots[ri];
+    // Prefer naming a margin condition over the slice when several roots coincide.
+    for (const Root& other : cells.roots)
+      if (other.lo <= root.hi && root.lo <= other.hi && cands[other.candidate].condition >= 0 &&
+          cands[root.candidate].condition < 0)
+        root = other;
+    Q rel(1);
+    for (int d = 0; d < digits + 2; ++d) rel = rel / Q(10);
+    refine(cands[root.candidate], root, rel);
+    const Candidate& c = cands[root.candidate];
+    out.lo = decimal(root.lo, digits + 3);
+    out.hi = decimal(root.hi, digits + 3);
+    out.value = decimal((root.lo + root.hi) / Q(2), digits);
+    out.value_double = ((root.lo + root.hi) / Q(2)).doubleValue();
+    out.event = empty ? "immobilized" : c.kind;
+    if (c.condition >= 0) {
+      out.i = fam.condition[c.condition].i;
+      out.j = fam.condition[c.condition].j;
+      out.end = fam.condition[c.condition].end;
+    }
+    return out;
+  }
+  throw io::InputError("--dir", "no critical event found along this direction");
+}
+
+}  // namespace ics::certify

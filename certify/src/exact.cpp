@@ -1,0 +1,525 @@
+// Exact cage conditions: CORE::Expr coefficients, exact evaluation, Sturm root isolation, and the
+// arrangement cross-check with CGAL's exact kernel. No floating point decides anything here.
+#include "exact.hpp"
+
+#include <CGAL/Exact_predicates_exact_constructions_kernel_with_sqrt.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "ics/io/error.hpp"
+
+namespace ics::certify::exact {
+namespace {
+
+Ex cross(const P2& a, const P2& b) { return a.x * b.y - a.y * b.x; }
+Ex dot(const P2& a, const P2& b) { return a.x * b.x + a.y * b.y; }
+P2 sub(const P2& a, const P2& b) { return {a.x - b.x, a.y - b.y}; }
+P2 rot90(const P2& a) { return {-a.y, a.x}; }
+
+H hadd(const H& p, const H& q) { return {p.c0 + q.c0, p.cc + q.cc, p.cs + q.cs}; }
+H hscale(const H& p, const Ex& k) { return {p.c0 * k, p.cc * k, p.cs * k}; }
+H hat(const LH& h, const Ex& s) { return {h.a.c0 + s * h.b.c0, h.a.cc + s * h.b.cc, h.a.cs + s * h.b.cs}; }
+/// (R(theta) n) . v as a harmonic.
+H rotated_dot(const P2& n, const P2& v) { return {Ex(0), dot(n, v), cross(n, v)}; }
+
+Q pow10(int e) {
+  Q r(1);
+  const Q ten(10);
+  for (int i = 0; i < std::abs(e); ++i) r = r * ten;
+  return e >= 0 ? r : Q(1) / r;
+}
+
+Q decimal_rational(const std::string& s) {
+  size_t i = 0;
+  bool neg = false;
+  if (s[i] == '+' || s[i] == '-') neg = s[i++] == '-';
+  std::string digits;
+  int frac = 0;
+  bool point = false;
+  for (; i < s.size() && s[i] != 'e' && s[i] != 'E'; ++i) {
+    if (s[i] == '.') {
+      point = true;
+      continue;
+    }
+    digits += s[i];
+    if (point) ++frac;
+  }
+  int exp10 = 0;
+  if (i < s.size()) exp10 = std::stoi(s.substr(i + 1));
+  digits.erase(0, std::min(digits.find_first_not_of('0'), digits.size() - 1));
+  Q v{CORE::BigInt(digits.c_str())};
+  v = v * pow10(exp10 - frac);
+  return neg ? -v : v;
+}
+
+// --- polynomials in s -------------------------------------------------------------------------
+Poly pmul(const Poly& a, const Poly& b) {
+  Poly r(a.size() + b.size() - 1, Ex(0));
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < b.size(); ++j) r[i + j] = r[i + j] + a[i] * b[j];
+  return r;
+}
+Poly padd(const Poly& a, const Poly& b, int sign = 1) {
+  Poly r(std::max(a.size(), b.size()), Ex(0));
+  for (size_t i = 0; i < a.size(); ++i) r[i] = r[i] + a[i];
+  for (size_t i = 0; i < b.size(); ++i) r[i] = sign > 0 ? r[i] + b[i] : r[i] - b[i];
+  return r;
+}
+void trim(Poly& p) {
+  while (!p.empty() && p.back() == Ex(0)) p.pop_back();
+}
+Ex peval(const Poly& p, const Ex& x) {
+  Ex r(0);
+  for (size_t i = p.size(); i-- > 0;) r = r * x + p[i];
+  return r;
+}
+Poly derivative(const Poly& p) {
+  Poly d;
+  for (size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * Ex(static_cast<int>(i)));
+  return d;
+}
+/// Remainder of a by b (b trimmed, non-empty).
+Poly prem(Poly a, const Poly& b) {
+  trim(a);
+  const int db = static_cast<int>(b.size()) - 1;
+  while (static_cast<int>(a.size()) - 1 >= db && !a.empty()) {
+    const int da = static_cast<int>(a.size()) - 1;
+    const Ex f = a.back() / b.back();
+    for (int i = 0; i <= db; ++i) a[da - db + i] = a[da - db + i] - f * b[i];
+    a.pop_back();
+    trim(a);
+  }
+  return a;
+}
+Poly pgcd(Poly a, Poly b) {
+  trim(a);
+  trim(b);
+  while (!b.empty()) {
+    Poly r = prem(a, b);
+    a = b;
+    b = r;
+  }
+  return a;
+}
+
+/// Sturm sequence of p (trimmed, degree >= 1).
+std::vector<Poly> sturm(const Poly& p) {
+  std::vector<Poly> seq{p, derivative(p)};
+  trim(seq[1]);
+  while (!seq.back().empty() && seq.back().size() > 1) {
+    Poly r = prem(seq[seq.size() - 2], seq.back());
+    if (r.empty()) break;
+    for (auto& c : r) c = -c;
+    seq.push_back(r);
+  }
+  return seq;
+}
+int sign_changes(const std::vector<Poly>& seq, const Ex& x) {
+  int changes = 0, last = 0;
+  for (const auto& p : seq) {
+    const int sg = peval(p, x).sign();
+    if (sg == 0) continue;
+    if (last != 0 && sg != last) ++changes;
+    last = sg;
+  }
+  return changes;
+}
+
+/// Divides p by (s - x) when p(x) == 0 (synthetic division).
+Poly deflate(const Poly& p, const Ex& x) {
+  const int n = static_cast<int>(p.size()) - 1;
+  Poly q(n, Ex(0));
+  Ex carry(0);
+  for (int i = n; i >= 1; --i) {
+    carry = p[i] + carry * x;
+    q[i - 1] = carry;
+  }
+  return q;
+}
+
+struct Prepared {
+  Poly poly;
+  std::vector<Poly> seq;
+};
+Prepared prepare(Poly p, const Q& a, const Q& b, std::vector<Q>* rational_roots) {
+  trim(p);
+  for (const Q& x : {a, b})
+    while (degree(p) >= 1 && peval(p, Ex(x)) == Ex(0)) {
+      p = deflate(p, Ex(x));
+      trim(p);
+      if (rational_roots) rational_roots->push_back(x);
+    }
+  Prepared pr;
+  pr.poly = p;
+  if (degree(p) >= 1) pr.seq = sturm(p);
+  return pr;
+}
+int count(const Prepared& p, const Q& a, const Q& b) {
+  if (p.seq.empty()) return 0;
+  return sign_changes(p.seq, Ex(a)) - sign_changes(p.seq, Ex(b));
+}
+/// Splits (a, b) into intervals with one root each (roots strictly inside, or exact rationals).
+void split(const Prepared& p, const Q& a, const Q& b, int n, int cand, std::vector<Root>& out) {
+  if (n <= 0) return;
+  if (n == 1) {
+    out.push_back({a, b, cand});
+    return;
+  }
+  Q mid = (a + b) / Q(2);
+  if (peval(p.poly, Ex(mid)) == Ex(0)) {
+    out.push_back({mid, mid, cand});
+    // Move off the root a little to split the rest.
+    const Q off = (b - a) / Q(1024);
+    split(p, a, mid - off, count(p, a, mid - off), cand, out);
+    split(p, mid + off, b, count(p, mid + off, b), cand, out);
+    return;
+  }
+  const int nl = count(p, a, mid);
+  split(p, a, mid, nl, cand, out);
+  split(p, mid, b, n - nl, cand, out);
+}
+void bisect_root(const Prepared& p, Root& r) {
+  if (r.lo == r.hi) return;
+  const Q mid = (r.lo + r.hi) / Q(2);
+  if (peval(p.poly, Ex(mid)) == Ex(0)) {
+    r.lo = r.hi = mid;
+    return;
+  }
+  if (count(p, r.lo, mid) == 1) r.hi = mid;
+  else r.lo = mid;
+}
+
+}  // namespace
+
+Q rational(const std::string& text) {
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos) return decimal_rational(text);
+  return decimal_rational(text.substr(0, slash)) / decimal_rational(text.substr(slash + 1));
+}
+
+std::string decimal(const Q& q0, int digits) {
+  Q q = q0;
+  std::string sign;
+  if (q < Q(0)) sign = "-", q = -q;
+  if (q == Q(0)) return "0";
+  // Find e with 10^(e-1) <= q < 10^e.
+  int e = 0;
+  while (q >= pow10(e)) ++e;
+  while (q < pow10(e - 1)) --e;
+  const Q scaled = q * pow10(digits - e);
+  const CORE::BigInt n = scaled.BigIntValue();  // truncation
+  std::string d = n.get_str();
+  while (static_cast<int>(d.size()) < digits) d = "0" + d;
+  std::string out;
+  if (e <= 0) {
+    out = "0." + std::string(-e, '0') + d;
+  } else if (e >= digits) {
+    out = d + std::string(e - digits, '0');
+  } else {
+    out = d.substr(0, e) + "." + d.substr(e);
+  }
+  return sign + out;
+}
+
+int degree(const Poly& p) {
+  for (int i = static_cast<int>(p.size()) - 1; i >= 0; --i)
+    if (p[i] != Ex(0)) return i;
+  return -1;
+}
+
+Frame make_frame(const io::SceneSpec& s) {
+  Frame f;
+  const size_t n = s.polygon.size();
+  for (const auto& p : s.polygon) {
+    f.vertices.push_back({rational(p[0].text), rational(p[1].text)});
+    f.polygon.push_back({Ex(f.vertices.back()[0]), Ex(f.vertices.back()[1])});
+  }
+  const Q r = rational(s.disc_radius.text);
+  f.radius = r;
+  if (r < Q(0)) throw io::InputError("disc_radius", "must be >= 0");
+  f.r = Ex(r);
+  // Strict convexity and orientation, exactly.
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = i + 1; j < n; ++j)
+      if (f.polygon[i].x == f.polygon[j].x && f.polygon[i].y == f.polygon[j].y)
+        throw io::InputError("polygon", "vertices " + std::to_string(i) + " and " + std::to_string(j) + " are repeated");
+  Ex area2(0);
+  for (size_t i = 0; i < n; ++i) area2 = area2 + cross(f.polygon[i], f.polygon[(i + 1) % n]);
+  for (size_t i = 0; i < n; ++i) {
+    const Ex turn = cross(sub(f.polygon[(i + 1) % n], f.polygon[i]), sub(f.polygon[(i + 2) % n], f.polygon[(i + 1) % n]));
+    if (turn.sign() == 0)
+      throw io::InputError("polygon", "vertices " + std::to_string(i) + ", " + std::to_string((i + 1) % n) + ", " +
+                                          std::to_string((i + 2) % n) + " are collinear (exactly)");
+    if (turn.sign() < 0)
+      throw io::InputError("polygon", area2.sign() < 0 ? "vertices are clockwise; list them counter-clockwise"
+                                                       : "is not convex (exactly) at vertex " + std::to_string((i + 1) % n));
+  }
+  // A convex polygon turns by exactly 2 pi: every vertex must lie left of every edge.
+  for (size_t e = 0; e < n; ++e)
+    for (size_t v = 0; v < n; ++v) {
+      if (v == e || v == (e + 1) % n) continue;
+      if (cross(sub(f.polygon[(e + 1) % n], f.polygon[e]), sub(f.polygon[v], f.polygon[e])).sign() <= 0)
+        throw io::InputError("polygon", "is self-intersecting or not strictly convex (exactly)");
+    }
+  for (int i = 0; i < 3; ++i) {
+    const int e = s.contact_edges[i];
+    if (e < 0 || e >= static_cast<int>(n))
+      throw io::InputError("contact_edges[" + std::to_string(i) + "]", "edge out of range");
+    f.edges[i] = e;
+    const P2& A = f.polygon[e];
+    const P2& B = f.polygon[(e + 1) % n];
+    f.N[i] = rot90(sub(B, A));
+    f.M[i] = rot90(f.N[i]);
+    f.len[i] = sqrt(dot(f.N[i], f.N[i]));
+    f.D[i] = dot(f.N[i], A) - f.r * f.len[i];
+    f.xi_hi[i] = dot(f.M[i], A);
+    f.xi_lo[i] = dot(f.M[i], B);
+  }
+  f.W = {cross(f.N[1], f.N[2]), cross(f.N[2], f.N[0]), cross(f.N[0], f.N[1])};
+  const int s0 = f.W[0].sign(), s1 = f.W[1].sign(), s2 = f.W[2].sign();
+  if (!(s0 == s1 && s1 == s2 && s0 != 0)) {
+    if (s0 == 0 || s1 == 0 || s2 == 0)
+      throw io::InputError("contact_edges", "two contacted edges are exactly parallel: the normals do not positively span");
+    throw io::InputError("contact_edges", "the contact normals do not positively span the plane: no three-disc cage");
+  }
+  f.sigma = s0;
+  f.w_abs_sum = abs(f.W[0]) + abs(f.W[1]) + abs(f.W[2]);
+  return f;
+}
+
+std::array<QPoint, 3> disc_centres(const io::SceneSpec& s) {
+  if (!s.discs) throw io::InputError("discs", "the certifier needs explicit disc centres (a \"grasp\" needs cos and sin of the pose)");
+  std::array<QPoint, 3> q;
+  for (int i = 0; i < 3; ++i) q[i] = {rational((*s.discs)[i][0].text), rational((*s.discs)[i][1].text)};
+  return q;
+}
+
+P2 expr(const QPoint& p) { return {Ex(p[0]), Ex(p[1])}; }
+
+Family family(const Frame& f, const std::array<P2, 3>& q, int moving, const P2& step) {
+  Family fam;
+  const Ex sg(f.sigma);
+  H psi0{Ex(0), Ex(0), Ex(0)};
+  for (int i = 0; i < 3; ++i) {
+    const H d{f.D[i], Ex(0), Ex(0)};
+    psi0 = hadd(psi0, hscale(hadd(d, hscale(rotated_dot(f.N[i], q[i]), Ex(-1))), f.W[i]));
+  }
+  fam.psi.a = hscale(psi0, sg);
+  fam.psi.b = {Ex(0), Ex(0), Ex(0)};
+  if (moving >= 0) fam.psi.b = hscale(rotated_dot(f.N[moving], step), -f.W[moving] * sg);
+  // max psi / (sum |W_i| / ...) : with unit normals psi_unit = psi / sum|w| and w_i = W_i/(|N_j||N_k|).
+  fam.psi_scale = Ex(1) / f.w_abs_sum;
+  int c = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      // xi'_ij = [ |N_i|^2 (D_j + (R N_j).(Q_i - Q_j)) - D_i (N_i . N_j) ] / (N_i x N_j)
+      const Ex kappa = cross(f.N[i], f.N[j]);
+      const Ex ni2 = dot(f.N[i], f.N[i]);
+      const int ks = kappa.sign();
+      const H x0 = hadd(H{ni2 * f.D[j] - f.D[i] * dot(f.N[i], f.N[j]), Ex(0), Ex(0)},
+                        hscale(rotated_dot(f.N[j], sub(q[i], q[j])), ni2));
+      P2 dq{Ex(0), Ex(0)};
+      if (moving == i) dq = step;
+      if (moving == j) dq = {-step.x, -step.y};
+      const H x1 = hscale(rotated_dot(f.N[j], dq), ni2);
+      const Ex scale = Ex(1) / (abs(kappa) * f.len[i]);
+      // end 0: kappa xi_hi - X >= 0 (times sign kappa); end 1: X - kappa xi_lo >= 0.
+      const Ex k(ks);
+      fam.margin[c] = {hscale(hadd(H{kappa * f.xi_hi[i], Ex(0), Ex(0)}, hscale(x0, Ex(-1))), k), hscale(x1, -k)};
+      fam.condition[c] = {i, j, 0};
+      fam.margin_scale[c] = scale;
+      ++c;
+      fam.margin[c] = {hscale(hadd(x0, H{-kappa * f.xi_lo[i], Ex(0), Ex(0)}), k), hscale(x1, k)};
+      fam.condition[c] = {i, j, 1};
+      fam.margin_scale[c] = scale;
+      ++c;
+    }
+  return fam;
+}
+
+Evaluation evaluate(const Family& fam, const Ex& s) {
+  Evaluation e;
+  const H ps = hat(fam.psi, s);
+  const Ex A2 = ps.cc * ps.cc + ps.cs * ps.cs;
+  const Ex A = sqrt(A2);
+  const Ex top = ps.c0 + A;
+  e.slack_sign = top.sign();
+  e.slack = (top * fam.psi_scale).doubleValue();
+  if (e.slack_sign < 0) return e;
+  const int full = (ps.c0 - A).sign();
+  // End points of the arc: cos, sin of the roots of psi (or the single point).
+  Ex cl, sl, ch, sh;
+  if (A2.sign() == 0 || full >= 0) {
+    e.arc = Evaluation::Full;
+    e.arc_half_width = 3.14159265358979323846;
+  } else if (e.slack_sign == 0) {
+    e.arc = Evaluation::Point;
+    cl = ch = ps.cc / A;
+    sl = sh = ps.cs / A;
+  } else {
+    e.arc = Evaluation::Proper;
+    const Ex root = sqrt(A2 - ps.c0 * ps.c0);
+    cl = (-ps.c0 * ps.cc + ps.cs * root) / A2;
+    sl = (-ps.c0 * ps.cs - ps.cc * root) / A2;
+    ch = (-ps.c0 * ps.cc - ps.cs * root) / A2;
+    sh = (-ps.c0 * ps.cs + ps.cc * root) / A2;
+  }
+  if (e.arc != Evaluation::Full) {
+    e.arc_centre = std::atan2(ps.cs.doubleValue(), ps.cc.doubleValue());
+    e.arc_half_width = e.arc == Evaluation::Point ? 0.0 : std::acos(std::clamp(-(ps.c0 / A).doubleValue(), -1.0, 1.0));
+  }
+  e.margin_sign = 1;
+  e.margin = INFINITY;
+  for (int c = 0; c < 12; ++c) {
+    const H m = hat(fam.margin[c], s);
+    const Ex amp = sqrt(m.cc * m.cc + m.cs * m.cs);
+    std::vector<std::pair<Ex, double>> values;  // candidate values and their orientations
+    if (e.arc != Evaluation::Full) {
+      values.push_back({m.c0 + m.cc * cl + m.cs * sl, std::atan2(sl.doubleValue(), cl.doubleValue())});
+      if (e.arc == Evaluation::Proper)
+        values.push_back({m.c0 + m.cc * ch + m.cs * sh, std::atan2(sh.doubleValue(), ch.doubleValue())});
+    }
+    if (amp.sign() > 0 && e.arc != Evaluation::Point) {
+      // The minimum direction -(cc, cs)/amp lies on the arc iff psi there is >= 0.
+      const bool inside = e.arc == Evaluation::Full || (ps.c0 * amp - (ps.cc * m.cc + ps.cs * m.cs)).sign() >= 0;
+      if (inside) values.push_back({m.c0 - amp, std::atan2(-m.cs.doubleValue(), -m.cc.doubleValue())});
+    } else if (e.arc == Evaluation::Full) {
+      values.push_back({m.c0, 0.0});
+    }
+    for (const auto& [v, th] : values) {
+      const int sg = v.sign();
+      const double len = (v * fam.margin_scale[c]).doubleValue();
+      if (sg < e.margin_sign || (sg == e.margin_sign && len < e.margin)) {
+        e.margin_sign = std::min(e.margin_sign, sg);
+        e.margin = len;
+        e.worst = c;
+        e.worst_theta = th;
+      }
+    }
+  }
+  return e;
+}
+
+std::vector<Candidate> candidates(const Family& fam) {
+  std::vector<Candidate> out;
+  auto lin = [](const Ex& a, const Ex& b) { return Poly{a, b}; };
+  // min or max over theta of a + s b vanishes: (cc)^2 + (cs)^2 - (c0)^2 = 0.
+  auto extremum = [&](const LH& h) {
+    const Poly c0 = lin(h.a.c0, h.b.c0), cc = lin(h.a.cc, h.b.cc), cs = lin(h.a.cs, h.b.cs);
+    return padd(padd(pmul(cc, cc), pmul(cs, cs)), pmul(c0, c0), -1);
+  };
+  out.push_back({extremum(fam.psi), -1, "slice"});
+  const Poly D = lin(fam.psi.a.c0, fam.psi.b.c0), E = lin(fam.psi.a.cc, fam.psi.b.cc), F = lin(fam.psi.a.cs, fam.psi.b.cs);
+  for (int c = 0; c < 12; ++c) {
+    const LH& m = fam.margin[c];
+    if (!(m.b.c0 == Ex(0) && m.b.cc == Ex(0) && m.b.cs == Ex(0))) out.push_back({extremum(m), c, "interior"});
+    // m = 0 and psi = 0: cos, sin by Cramer, then cos^2 + sin^2 = 1.
+    const Poly A = lin(m.a.c0, m.b.c0), B = lin(m.a.cc, m.b.cc), C = lin(m.a.cs, m.b.cs);
+    const Poly cn = padd(pmul(C, D), pmul(A, F), -1), sn = padd(pmul(A, E), pmul(B, D), -1),
+               det = padd(pmul(B, F), pmul(C, E), -1);
+    out.push_back({padd(padd(pmul(cn, cn), pmul(sn, sn)), pmul(det, det), -1), c, "contact"});
+  }
+  return out;
+}
+
+std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a, const Q& b) {
+  std::vector<Prepared> prep;
+  std::vector<Root> roots;
+  for (size_t i = 0; i < cands.size(); ++i) {
+    std::vector<Q> at_ends;
+    prep.push_back(prepare(cands[i].poly, a, b, &at_ends));
+    split(prep.back(), a, b, count(prep.back(), a, b), static_cast<int>(i), roots);
+  }
+  // Make the intervals of different roots disjoint, or prove two roots equal (common root of
+  // the gcd inside both intervals).
+  for (int round = 0; round < 400; ++round) {
+    std::sort(roots.begin(), roots.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
+    bool changed = false;
+    for (size_t i = 0; i + 1 < roots.size(); ++i) {
+      Root& x = roots[i];
+      Root& y = roots[i + 1];
+      if (x.hi < y.lo || (x.lo == x.hi && y.lo == y.hi && x.lo == y.lo)) continue;
+      if (!(x.hi >= y.lo)) continue;
+      if (round > 60) {
+        const Poly g = pgcd(prep[x.candidate].poly, prep[y.candidate].poly);
+        if (degree(g) >= 1) {
+          const Q lo = std::max(x.lo, y.lo), hi = std::min(x.hi, y.hi);
+          Prepared pg = prepare(g, lo, hi, nullptr);
+          if (lo < hi && count(pg, lo, hi) >= 1) {
+            y.lo = x.lo = lo;
+            y.hi = x.hi = hi;  // the same root: keep both, identical intervals
+            continue;
+          }
+        }
+      }
+      bisect_root(prep[x.candidate], x);
+      bisect_root(prep[y.candidate], y);
+      changed = true;
+    }
+    if (!changed) break;
+  }
+  std::sort(roots.begin(), roots.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
+  return roots;
+}
+
+void refine(const Candidate& c, Root& r, const Q& rel) {
+  Prepared p = prepare(c.poly, r.lo, r.hi, nullptr);
+  for (int it = 0; it < 4000 && r.lo != r.hi && (r.hi - r.lo) > rel * abs(r.lo); ++it) {
+    if (degree(p.poly) < 1) break;
+    bisect_root(p, r);
+  }
+}
+
+std::array<bool, 12> enclosure_by_harmonics(const Family& fam, const Ex& s, const Q& t) {
+  const Q one(1);
+  const Ex c = Ex((one - t * t) / (one + t * t)), sn = Ex(Q(2) * t / (one + t * t));
+  std::array<bool, 12> ok{};
+  for (int k = 0; k < 12; ++k) {
+    const H m = hat(fam.margin[k], s);
+    ok[k] = (m.c0 + m.cc * c + m.cs * sn).sign() >= 0;
+  }
+  return ok;
+}
+
+std::array<bool, 12> enclosure_by_segments(const Frame& f, const std::array<P2, 3>& q, const Q& t) {
+  using K = CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt;
+  using FT = K::FT;
+  const Q one(1);
+  const FT c(Ex((one - t * t) / (one + t * t))), sn(Ex(Q(2) * t / (one + t * t)));
+  const size_t n = f.polygon.size();
+  auto R = [&](const FT& x, const FT& y) { return K::Vector_2(c * x - sn * y, sn * x + c * y); };
+  std::array<K::Segment_2, 3> seg;
+  for (int i = 0; i < 3; ++i) {
+    // Disc centre (object frame) at the edge's two ends: V - r n_hat; world translation Q - R p.
+    const P2& A = f.polygon[f.edges[i]];
+    const P2& B = f.polygon[(f.edges[i] + 1) % n];
+    const FT nx(f.N[i].x / f.len[i]), ny(f.N[i].y / f.len[i]), r(f.r);
+    const K::Point_2 Qi(FT(q[i].x), FT(q[i].y));
+    const K::Point_2 ea = Qi - R(FT(A.x) - r * nx, FT(A.y) - r * ny);
+    const K::Point_2 eb = Qi - R(FT(B.x) - r * nx, FT(B.y) - r * ny);
+    seg[i] = K::Segment_2(ea, eb);
+  }
+  std::array<bool, 12> ok{};
+  int k = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      const auto x = CGAL::intersection(seg[i].supporting_line(), seg[j].supporting_line());
+      const K::Point_2* p = x ? boost::get<K::Point_2>(&*x) : nullptr;
+      // The crossing lies on E_i, or past its end 0 (the edge's first vertex) or end 1.
+      bool end0 = true, end1 = true;
+      if (p) {
+        const K::Vector_2 dir = seg[i].target() - seg[i].source();
+        end0 = CGAL::compare(CGAL::scalar_product(*p - seg[i].source(), dir), FT(0)) != CGAL::SMALLER;
+        end1 = CGAL::compare(CGAL::scalar_product(seg[i].target() - *p, dir), FT(0)) != CGAL::SMALLER;
+      }
+      ok[k++] = end0;
+      ok[k++] = end1;
+    }
+  return ok;
+}
+
+}  // namespace ics::certify::exact
