@@ -18,6 +18,8 @@ ics_test(test_kernel
 ics_test(test_io io/test_number.cpp io/test_scene_io.cpp)
 ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp)
 target_link_libraries(test_planner PRIVATE ics::planner)
+ics_test(test_certify certify/test_certify.cpp)
+target_link_libraries(test_certify PRIVATE ics::planner ics::certify)
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:ics>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)

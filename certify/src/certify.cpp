@@ -302,13 +302,14 @@ MotionResult certify_motion(const Frame& f, const std::array<QPoint, 3>& q, int 
     if (e.slack_sign < 0 || e.margin_sign < 0) v = Verdict::Refuted;
     else if (e.margin_sign == 0 || (e.slack_sign == 0 && s > Q(0))) v = Verdict::Critical;
     if (e.slack_sign >= 0) r.min_margin = std::min(r.min_margin, e.margin);
+    // The arrangement of the contact segments must agree with the polynomial test (every point).
+    r.cross_checked = cross_check(f, fam, q, k, step, s, e) || r.cross_checked;
     if (v == Verdict::Refuted) {
       r.verdict = v;
       r.witness = crossing_witness(f, e, fam, s, q[k], to);
       return r;
     }
     r.verdict = worse(r.verdict, v);
-    if (cells.cell_of_point[p] >= -1 && !r.cross_checked) r.cross_checked = cross_check(f, fam, q, k, step, s, e);
   }
   return r;
 }
@@ -415,12 +416,26 @@ Report certify_plan(const io::PlanSpec& plan) {
   return rep;
 }
 
+namespace {
+ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, const Q& vy, int digits);
+}
+
 ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits) {
+  return exact_max_ics_q(scene, k, rational(dx.text), rational(dy.text), digits);
+}
+
+ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits) {
+  if (k < 0 || k > 2) throw io::InputError("--disc", "disc index " + std::to_string(k) + " out of range 0..2");
+  const std::array<QPoint, 3> q = disc_centres(scene);
+  return exact_max_ics_q(scene, k, rational(towards[0].text) - q[k][0], rational(towards[1].text) - q[k][1], digits);
+}
+
+namespace {
+ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, const Q& vy, int digits) {
   if (k < 0 || k > 2) throw io::InputError("--disc", "disc index " + std::to_string(k) + " out of range 0..2");
   if (digits < 1 || digits > 1000) throw io::InputError("--digits", "must be between 1 and 1000");
   const Frame f = make_frame(scene);
   const std::array<QPoint, 3> q = disc_centres(scene);
-  const Q vx = rational(dx.text), vy = rational(dy.text);
   if (vx == Q(0) && vy == Q(0)) throw io::InputError("--dir", "direction must be non-zero");
   const Ex norm = sqrt(Ex(vx * vx + vy * vy));
   const P2 unit{Ex(vx) / norm, Ex(vy) / norm};
@@ -481,6 +496,33 @@ ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& d
     return out;
   }
   throw io::InputError("--dir", "no critical event found along this direction");
+}
+}  // namespace
+
+std::array<std::string, 2> point_at_distance(const io::Point& from, const io::Point& to, const std::string& distance,
+                                             const std::string& factor, const std::string& offset, int digits) {
+  const Q fx = rational(from[0].text), fy = rational(from[1].text);
+  const Q dx = rational(to[0].text) - fx, dy = rational(to[1].text) - fy;
+  const Q len2 = dx * dx + dy * dy;
+  if (len2 == Q(0)) throw io::InputError("to", "zero-length step");
+  const Q dist = rational(distance) * rational(factor) + rational(offset);
+  // Rational approximations of sqrt(len2) from above and below, refined to the digits asked.
+  const Ex len = sqrt(Ex(len2));
+  std::array<std::string, 2> out;
+  for (int c = 0; c < 2; ++c) {
+    const Ex v = Ex(c == 0 ? fx : fy) + Ex(dist) * Ex(c == 0 ? dx : dy) / len;
+    // Bisect for a rational within 10^-(digits) relative of v, with exact comparisons.
+    Q lo = rational_of_double(v.doubleValue()) - Q(1), hi = lo + Q(2);
+    Q tol(1);
+    for (int d = 0; d < digits; ++d) tol = tol / Q(10);
+    while (hi - lo > tol) {
+      const Q mid = (lo + hi) / Q(2);
+      if (Ex(mid) <= v) lo = mid;
+      else hi = mid;
+    }
+    out[c] = decimal(lo, digits + 4);
+  }
+  return out;
 }
 
 }  // namespace ics::certify

@@ -1,6 +1,7 @@
 // Exact certification of plans and exact MaxICS: every decision in exact arithmetic (no CGAL types here).
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,5 +67,14 @@ struct ExactMaxIcs {
   double value_double = 0.0;
 };
 ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits);
+
+/// Exact MaxICS of disc k along the direction from its position to `towards`.
+ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits);
+
+/// The point from + (distance * factor + offset) * (to - from) / |to - from|, computed exactly
+/// and written as decimals with `digits` significant digits (for exact mutations of plans:
+/// lengthening a step to its exact MaxICS plus or minus a tiny amount).
+std::array<std::string, 2> point_at_distance(const io::Point& from, const io::Point& to, const std::string& distance,
+                                             const std::string& factor, const std::string& offset, int digits);
 
 }  // namespace ics::certify

@@ -1,0 +1,200 @@
+// Exact certification: planner plans certified, exact mutations refuted/certified, constructed
+// degeneracies, r > 0, and exact MaxICS against floating point.
+#include <catch2/catch.hpp>
+#include <random>
+
+#include "ics/certify/certify.hpp"
+#include "ics/io/error.hpp"
+#include "ics/kernel/max_ics.hpp"
+#include "ics/planner/manipulation.hpp"
+#include "oracle.hpp"
+
+using namespace ics;
+using certify::Verdict;
+using kernel::Vec2;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+io::PlanSpec parse(const std::string& text) { return io::parse_plan(io::parse_json(text)); }
+
+/// The rational triangle (0,0), (4,0), (1,3): midpoint contacts meet at the circumcentre, so the
+/// grasp is exactly immobilizing with r = 0.
+const char* kTriangle = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": 0, "object_pose": [0,0,0],
+  "discs": [[2,0],["2.5","1.5"],["0.5","1.5"]], "contact_edges": [0,1,2])";
+
+std::string plan_text(const std::string& scene, const std::string& steps) {
+  return std::string(R"({"format": "ics-plan/1", "scene": {)") + scene + R"(}, "steps": [)" + steps + "]}";
+}
+
+/// The scene of a plan with the discs where they are before step `index`.
+io::SceneSpec scene_before(const io::PlanSpec& p, size_t index) {
+  io::SceneSpec s = p.scene;
+  for (size_t i = 0; i < index; ++i) (*s.discs)[p.steps[i].disc] = p.steps[i].to;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("exact: a rational immobilizing grasp certifies a release up to MaxICS and refutes beyond", "[certify]") {
+  const io::SceneSpec s = parse(plan_text(kTriangle, "")).scene;
+  const certify::ExactMaxIcs m = certify::exact_max_ics(s, 0, {"0", 0}, {"-1", -1}, 40);
+  CHECK(m.value.substr(0, 12) == "1.0980762113");
+  // The event is the root of a quadratic: MaxICS = (3 sqrt(3) - 3) / 2 +- ... is checked against fp.
+  const kernel::Scene ks = io::to_kernel(s);
+  CHECK(m.value_double == Approx(kernel::max_ics(ks, 0, Vec2(0, -1)).max_ics).epsilon(1e-12));
+  for (const auto& [offset, verdict] : std::vector<std::pair<std::string, Verdict>>{
+           {"1e-20", Verdict::Refuted}, {"-1e-20", Verdict::Certified}, {"1e-6", Verdict::Refuted},
+           {"-1e-6", Verdict::Certified}}) {
+    INFO("offset " << offset);
+    const auto to = certify::point_at_distance({io::Number{"2", 2}, io::Number{"0", 0}}, {io::Number{"2", 2}, io::Number{"-1", -1}},
+                                               m.value, "1", offset, 45);
+    const auto rep = certify::certify_plan(parse(plan_text(kTriangle, R"({"disc": 0, "to": [")" + to[0] + R"(", ")" + to[1] + R"("]})")));
+    CHECK(rep.verdict == verdict);
+    CHECK(rep.start == Verdict::Certified);
+    if (verdict == Verdict::Refuted) {
+      REQUIRE(rep.steps[0].witness);
+      CHECK(rep.steps[0].witness->kind == "crossing");
+    }
+    CHECK(rep.steps[0].cross_checked);
+  }
+}
+
+TEST_CASE("exact: closing exactly onto immobilization is critical; a hair short certified, past refuted", "[certify]") {
+  const std::string release = R"({"disc": 0, "to": [2, "-0.5"]}, )";
+  const auto verdict = [&](const std::string& y) {
+    return certify::certify_plan(parse(plan_text(kTriangle, release + R"({"disc": 0, "to": [2, ")" + y + R"("]})"))).verdict;
+  };
+  CHECK(verdict("0") == Verdict::Critical);
+  CHECK(verdict("-1e-30") == Verdict::Certified);
+  CHECK(verdict("1e-30") == Verdict::Refuted);
+}
+
+TEST_CASE("exact: contacts exactly at edge ends make the start critical", "[certify]") {
+  // Triangle (0,0), (4,0), (2,4); the normals through (2,-1) meet edge 1 at its first vertex
+  // (4,0) and edge 2 at its last vertex (0,0): zero margin exactly.
+  const std::string scene = R"("polygon": [[0,0],[4,0],[2,4]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[2,0],[4,0],[0,0]], "contact_edges": [0,1,2])";
+  const auto rep = certify::certify_plan(parse(plan_text(scene, "")));
+  CHECK(rep.start == Verdict::Critical);
+  CHECK(rep.verdict == Verdict::Critical);
+}
+
+TEST_CASE("exact: parallel contacted edges and bad plans are invalid input", "[certify]") {
+  const std::string rect = R"("polygon": [[0,0],[2,0],[2,1],[0,1]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[1,0],[2,"0.5"],[1,1]], "contact_edges": [0,1,2])";
+  CHECK_THROWS_WITH(certify::certify_plan(parse(plan_text(rect, ""))), Catch::Contains("parallel"));
+  // Does not start caged and has no approach.
+  const std::string open = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[2,-3],["2.5","1.5"],["0.5","1.5"]], "contact_edges": [0,1,2])";
+  CHECK_THROWS_WITH(certify::certify_plan(parse(plan_text(open, ""))), Catch::Contains("does not start caged"));
+  CHECK_THROWS_AS(parse(plan_text(kTriangle, R"({"disc": 3, "to": [0, 0]})")), io::InputError);
+  CHECK_THROWS_AS(parse(plan_text(kTriangle, R"({"disc": 0, "to": [2, "-0.1"]}, {"disc": 1, "to": [3, 3], "approach": true})")),
+                  io::InputError);
+  CHECK_THROWS_WITH(io::parse_plan(io::parse_json(R"({"format": "ics-plan/2", "scene": {}, "steps": []})")),
+                    Catch::Contains("unknown format"));
+}
+
+TEST_CASE("exact: an approach through the object is refuted, around it certified", "[certify]") {
+  const std::string scene = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": "0.1", "object_pose": [0,0,"0.01"],
+    "discs": [[2,-3],[5,3],[-2,2]], "contact_edges": [0,1,2])";
+  // Disc 0 straight up through the triangle: collision.
+  const auto bad = certify::certify_plan(parse(plan_text(scene, R"({"disc": 0, "to": [2, 5], "approach": true}, {"disc": 0, "to": [2, 6]})")));
+  CHECK(bad.verdict == Verdict::Refuted);
+  CHECK(bad.steps[0].witness->kind == "collision");
+}
+
+TEST_CASE("exact: planner plans are certified as written, r = 0 and r > 0", "[certify][property]") {
+  for (double r : {0.0, 0.05}) {
+    const planner::PlanResult pr = planner::plan_manipulation(planner::paper_demo_scene(r), planner::paper_demo_goal(), {});
+    REQUIRE(pr.status == planner::Status::Solved);
+    const io::PlanSpec spec = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
+    const certify::Report rep = certify::certify_plan(spec);
+    CHECK(rep.verdict == Verdict::Certified);
+    for (const auto& s : rep.steps) {
+      CHECK(s.verdict == Verdict::Certified);
+      if (!s.approach) CHECK(s.cross_checked);
+      if (s.pose_outside_bound) CHECK(*s.pose_outside_bound < 1e-6);
+    }
+  }
+  // Random polygons, grasps and goals; the discs start at home positions so that the first
+  // cage is the capture's (exactly caged), not a rounded immobilizing grasp.
+  std::mt19937 rng(71);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int certified = 0;
+  for (int t = 0; t < 6; ++t) {
+    const auto poly = oracle::random_convex_polygon(rng, 4 + t % 4);
+    const double r = 0.03 * (t % 2);
+    const planner::GraspResult g = planner::select_grasps(poly, r, 1, {});
+    REQUIRE(g.status == planner::Status::Solved);
+    const kernel::Pose start{U(rng), U(rng), kPi * U(rng)};
+    kernel::Scene s = planner::place_grasp(poly, r, start, g.grasps[0]);
+    for (int i = 0; i < 3; ++i)
+      s.discs[i] -= 2.0 * kernel::rotate(start.theta, kernel::inward_normal(poly, s.contact_edges[i]));
+    const kernel::Pose goal{start.x + U(rng), start.y + U(rng), start.theta + U(rng)};
+    const planner::PlanResult pr = planner::plan_manipulation(s, goal, {});
+    INFO("polygon " << t << ": " << pr.message);
+    if (pr.status != planner::Status::Solved) continue;
+    const io::PlanSpec spec = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
+    const certify::Report rep = certify::certify_plan(spec);
+    CHECK(rep.verdict == Verdict::Certified);
+    if (rep.first_failure) INFO("first failure " << *rep.first_failure);
+    if (rep.verdict == Verdict::Certified) ++certified;
+  }
+  CHECK(certified >= 4);
+}
+
+TEST_CASE("exact mutations of a planner plan: past MaxICS refuted, short of it certified", "[certify][property]") {
+  const planner::PlanResult pr = planner::plan_manipulation(planner::paper_demo_scene(0.05), planner::paper_demo_goal(), {});
+  REQUIRE(pr.status == planner::Status::Solved);
+  const io::PlanSpec plan = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
+  int mutated = 0;
+  // Every third caged step (all of them in the full run would take a few seconds more).
+  for (size_t i = 0; i < plan.steps.size(); i += 3) {
+    if (plan.steps[i].approach) continue;
+    const io::SceneSpec before = scene_before(plan, i);
+    const auto& st = plan.steps[i];
+    const certify::ExactMaxIcs m = certify::exact_max_ics_towards(before, st.disc, st.to, 45);
+    const io::Point from = (*before.discs)[st.disc];
+    for (const auto& [factor, offset, want] : std::vector<std::tuple<std::string, std::string, Verdict>>{
+             {"1.000001", "0", Verdict::Refuted}, {"0.999999", "0", Verdict::Certified},
+             {"1", "1e-20", Verdict::Refuted}, {"1", "-1e-20", Verdict::Certified}}) {
+      INFO("step " << i << " (" << st.label << ") MaxICS " << m.value << " factor " << factor << " offset " << offset);
+      io::PlanSpec p = plan;
+      p.steps.resize(i + 1);
+      const auto to = certify::point_at_distance(from, st.to, m.value, factor, offset, 45);
+      p.steps[i].to = {io::parse_number(to[0], "x"), io::parse_number(to[1], "y")};
+      const certify::Report rep = certify::certify_plan(p);
+      CHECK(rep.steps[i].verdict == want);
+    }
+    ++mutated;
+  }
+  CHECK(mutated >= 8);
+}
+
+TEST_CASE("exact MaxICS agrees with floating point on random rational grasps", "[certify][property]") {
+  std::mt19937 rng(81);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int checked = 0;
+  for (int t = 0; t < 12; ++t) {
+    kernel::Scene s;
+    s.polygon = oracle::random_convex_polygon(rng, 3 + t % 6);
+    s.object_pose = {0, 0, 0};
+    if (!oracle::random_immobilizing_grasp(rng, s, 0.0)) continue;
+    // Loosen disc 0 by a little so that the written (rounded) grasp is caged exactly too.
+    const int k = 1 + static_cast<int>(rng() % 2);
+    s.discs[0] -= 1e-3 * kernel::inward_normal(s.polygon, s.contact_edges[0]);
+    s.disc_radius = 0.0;
+    const io::SceneSpec spec = io::from_kernel(s);
+    const kernel::Scene rounded = io::to_kernel(spec);
+    const Vec2 out = -kernel::inward_normal(s.polygon, s.contact_edges[k]);
+    const Vec2 dir = kernel::rotate(0.5 * U(rng), out);
+    const kernel::MaxIcsResult fp = kernel::max_ics(rounded, k, dir);
+    if (fp.status != kernel::MaxIcsStatus::Ok) continue;
+    const auto dx = io::Number{io::format_double(dir.x()), dir.x()}, dy = io::Number{io::format_double(dir.y()), dir.y()};
+    const certify::ExactMaxIcs ex = certify::exact_max_ics(spec, k, dx, dy, 30);
+    CHECK(ex.value_double == Approx(fp.max_ics).epsilon(1e-9));
+    ++checked;
+  }
+  CHECK(checked >= 8);
+}
