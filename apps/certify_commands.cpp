@@ -26,6 +26,8 @@ json witness_json(const ce::Witness& w) {
   return j;
 }
 
+}  // namespace
+
 /// Floating-point verdicts per step (kernel, with its tolerance): "certified" or "refuted".
 std::vector<std::string> fp_verdicts(const io::PlanSpec& plan, std::string* start) {
   const k::Scene s = io::to_kernel(plan.scene);
@@ -59,6 +61,17 @@ std::vector<std::string> fp_verdicts(const io::PlanSpec& plan, std::string* star
   }
   return out;
 }
+
+std::string fp_plan_verdict(const io::PlanSpec& plan) {
+  std::string start;
+  const auto v = fp_verdicts(plan, &start);
+  if (start != "certified") return "refuted";
+  for (const auto& x : v)
+    if (x != "certified") return "refuted";
+  return "certified";
+}
+
+namespace {
 
 int run_certify(const std::string& path, bool as_json, bool fp) {
   const io::PlanSpec plan = io::load_plan(path);

@@ -4,6 +4,8 @@
 #include <CLI/CLI.hpp>
 #include <functional>
 #include <nlohmann/json.hpp>
+
+#include "ics/io/plan_io.hpp"
 #include <string>
 
 namespace ics::apps {
@@ -31,6 +33,10 @@ namespace ics::apps {
 nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bool print);
 void add_planner_commands(CLI::App& app, std::function<int()>& action);
 void add_certify_commands(CLI::App& app, std::function<int()>& action);
+/// The plan's verdict from the floating-point kernel (with its tolerance).
+std::string fp_plan_verdict(const io::PlanSpec& plan);
+/// Floating-point verdicts per step; *start receives the start's.
+std::vector<std::string> fp_verdicts(const io::PlanSpec& plan, std::string* start);
 /// Writes an output file the user named: refuses to replace an existing file unless `force`,
 /// and never writes over one of the inputs.
 void write_output(const std::string& path, const std::string& text, bool force, const std::vector<std::string>& inputs);

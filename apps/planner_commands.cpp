@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "ics/io/plan_io.hpp"
 #include "ics/io/scene_io.hpp"
@@ -168,6 +169,15 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
     const pl::PlanResult r = timed_plan(s, pl::paper_demo_goal(), o, &seconds);
     require_solved(r);
     methods[pl::to_string(m)] = plan_summary(r, m, seconds);
+    // Both verdicts of the plan as written: exact and floating point.
+    const std::string text = io::plan_to_json(pl::to_plan_spec(r.plan)) + "\n";
+    write_text(out_dir + "/plan-" + pl::to_string(m) + ".json", text);
+    const io::PlanSpec written = io::parse_plan(io::parse_json(text));
+    const auto t0 = std::chrono::steady_clock::now();
+    const certify::Report rep = certify::certify_plan(written);
+    methods[pl::to_string(m)]["certify_seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    methods[pl::to_string(m)]["exact_verdict"] = certify::to_string(rep.verdict);
+    methods[pl::to_string(m)]["fp_verdict"] = fp_plan_verdict(written);
     if (m == chosen) chosen_result = r, chosen_seconds = seconds;
   }
   const std::string plan_path = out_dir + "/plan.json";
@@ -193,7 +203,12 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
   row("rotation per cycle (degrees)", "max_rotation_step_deg", "14.98", 1);
   row("disc moves", "steps", "28", 1);
   row("planning time (ms)", "plan_seconds", "< 1000", 1e3);
-  std::printf("wrote %s (method %s), configurations.svg, translation-cycle.svg, rotation-cycle.svg, animation.html,\n"
+  row("exact certification time (ms)", "certify_seconds", "-", 1e3);
+  std::printf("  %-34s %-10s %-10s %-10s\n", "verdict, exact", "-", methods["paper"]["exact_verdict"].get<std::string>().c_str(),
+              methods["direct"]["exact_verdict"].get<std::string>().c_str());
+  std::printf("  %-34s %-10s %-10s %-10s\n", "verdict, floating point", "-", methods["paper"]["fp_verdict"].get<std::string>().c_str(),
+              methods["direct"]["fp_verdict"].get<std::string>().c_str());
+  std::printf("wrote %s (method %s; both methods' plans as plan-paper.json, plan-direct.json), configurations.svg, translation-cycle.svg, rotation-cycle.svg, animation.html,\n"
               "      grasp.svg and curves.svg in %s\n",
               plan_path.c_str(), pl::to_string(chosen), out_dir.c_str());
   return 0;

@@ -457,43 +457,57 @@ ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, cons
     for (int i = 0; i < d; ++i) bound = std::max(bound, 1.0 + 2.0 * std::abs(c.poly[i].doubleValue()) / lead);
   }
   const Q B = rational_of_double(4.0 * bound + 1.0);
-  const Cells cells = make_cells(cands, Q(0), B, false);
+  // Search windows (0, W] that double up to B: the walk in a window is exact, so the window
+  // only saves work (most events lie well below the Cauchy bound).
+  Q extent(0);
+  for (const auto& v : f.vertices)
+    for (const auto& w : f.vertices) extent = std::max(extent, std::max(abs(v[0] - w[0]), abs(v[1] - w[1])));
+  Q W = std::min(B, extent / Q(8));
   bool seen_arc = start.arc != Evaluation::Point;
-  for (size_t p = 1; p < cells.points.size(); ++p) {
-    if (cells.cell_of_point[p] < -1) continue;  // exact root points: the cells decide
-    const Evaluation e = evaluate(fam, Ex(cells.points[p]));
-    const bool empty = e.slack_sign < 0;
-    if (empty && !seen_arc) throw io::InputError("--dir", "the grasp is immobilizing and this direction closes it");
-    if (!empty) seen_arc = true;
-    if (!(empty || e.margin_sign < 0)) continue;
-    const int ri = cells.cell_of_point[p];
-    ExactMaxIcs out;
-    if (ri < 0) {
-      out.value = out.lo = out.hi = "0";
-      out.event = "start";
+  Q done(0);
+  while (true) {
+    const Cells cells = make_cells(cands, Q(0), W, true);
+    for (size_t p = 1; p < cells.points.size(); ++p) {
+      if (cells.cell_of_point[p] < -1) continue;  // exact root points and the window's end
+      if (cells.points[p] <= done) continue;       // already walked in a smaller window
+      const Evaluation e = evaluate(fam, Ex(cells.points[p]));
+      const bool empty = e.slack_sign < 0;
+      if (empty && !seen_arc) throw io::InputError("--dir", "the grasp is immobilizing and this direction closes it");
+      if (!empty) seen_arc = true;
+      if (!(empty || e.margin_sign < 0)) continue;
+      const int ri = cells.cell_of_point[p];
+      ExactMaxIcs out;
+      if (ri < 0) {
+        out.value = out.lo = out.hi = "0";
+        out.event = "start";
+        return out;
+      }
+      Root root = cells.roots[ri];
+      // Prefer naming a margin condition over the slice when several roots coincide.
+      for (const Root& other : cells.roots)
+        if (other.lo <= root.hi && root.lo <= other.hi && cands[other.candidate].condition >= 0 &&
+            cands[root.candidate].condition < 0)
+          root = other;
+      Q rel(1);
+      for (int d = 0; d < digits + 2; ++d) rel = rel / Q(10);
+      refine(cands[root.candidate], root, rel);
+      const Candidate& c = cands[root.candidate];
+      out.lo = decimal(root.lo, digits + 3);
+      out.hi = decimal(root.hi, digits + 3);
+      out.value = decimal((root.lo + root.hi) / Q(2), digits);
+      out.value_double = ((root.lo + root.hi) / Q(2)).doubleValue();
+      out.event = empty ? "immobilized" : c.kind;
+      if (c.condition >= 0) {
+        out.i = fam.condition[c.condition].i;
+        out.j = fam.condition[c.condition].j;
+        out.end = fam.condition[c.condition].end;
+      }
       return out;
     }
-    Root root = cells.roots[ri];
-    // Prefer naming a margin condition over the slice when several roots coincide.
-    for (const Root& other : cells.roots)
-      if (other.lo <= root.hi && root.lo <= other.hi && cands[other.candidate].condition >= 0 &&
-          cands[root.candidate].condition < 0)
-        root = other;
-    Q rel(1);
-    for (int d = 0; d < digits + 2; ++d) rel = rel / Q(10);
-    refine(cands[root.candidate], root, rel);
-    const Candidate& c = cands[root.candidate];
-    out.lo = decimal(root.lo, digits + 3);
-    out.hi = decimal(root.hi, digits + 3);
-    out.value = decimal((root.lo + root.hi) / Q(2), digits);
-    out.value_double = ((root.lo + root.hi) / Q(2)).doubleValue();
-    out.event = empty ? "immobilized" : c.kind;
-    if (c.condition >= 0) {
-      out.i = fam.condition[c.condition].i;
-      out.j = fam.condition[c.condition].j;
-      out.end = fam.condition[c.condition].end;
-    }
-    return out;
+    if (W >= B) break;
+    // The last cell of this window reaches W; it is walked again (whole) in the next window.
+    done = cells.roots.empty() ? Q(0) : cells.roots.back().hi;
+    W = std::min(B, W * Q(4));
   }
   throw io::InputError("--dir", "no critical event found along this direction");
 }

@@ -80,7 +80,9 @@ Poly derivative(const Poly& p) {
   for (size_t i = 1; i < p.size(); ++i) d.push_back(p[i] * Ex(static_cast<int>(i)));
   return d;
 }
-/// Remainder of a by b (b trimmed, non-empty).
+/// Remainder of a by b (b trimmed, non-empty). Dividing by the exact leading coefficient keeps
+/// the expressions small; a division-free (lc^2-scaled) variant was 15 times slower on exact
+/// MaxICS because every later Sturm polynomial carries the products.
 Poly prem(Poly a, const Poly& b) {
   trim(a);
   const int db = static_cast<int>(b.size()) - 1;
@@ -183,8 +185,15 @@ void split(const Prepared& p, const Q& a, const Q& b, int n, int cand, std::vect
 void bisect_root(const Prepared& p, Root& r) {
   if (r.lo == r.hi) return;
   const Q mid = (r.lo + r.hi) / Q(2);
-  if (peval(p.poly, Ex(mid)) == Ex(0)) {
+  const int sm = peval(p.poly, Ex(mid)).sign();
+  if (sm == 0) {
     r.lo = r.hi = mid;
+    return;
+  }
+  // A sign change across the interval: one evaluation decides the half (the root is simple).
+  const int slo = peval(p.poly, Ex(r.lo)).sign(), shi = peval(p.poly, Ex(r.hi)).sign();
+  if (slo != 0 && shi != 0 && slo != shi) {
+    (sm == slo ? r.lo : r.hi) = mid;
     return;
   }
   if (count(p, r.lo, mid) == 1) r.hi = mid;
@@ -340,6 +349,16 @@ Family family(const Frame& f, const std::array<P2, 3>& q, int moving, const P2& 
   return fam;
 }
 
+namespace {
+/// Sign of x + y sqrt(z) for z >= 0, without taking the square root.
+int sign_plus_root(const Ex& x, const Ex& y, const Ex& z) {
+  const int sx = x.sign(), sy = y.sign() * (z.sign() > 0 ? 1 : 0);
+  if (sy == 0) return sx;
+  if (sx == 0 || sx == sy) return sy;
+  return sx * (x * x - y * y * z).sign();
+}
+}  // namespace
+
 Evaluation evaluate(const Family& fam, const Ex& s) {
   Evaluation e;
   const H ps = hat(fam.psi, s);
@@ -350,53 +369,60 @@ Evaluation evaluate(const Family& fam, const Ex& s) {
   e.slack = (top * fam.psi_scale).doubleValue();
   if (e.slack_sign < 0) return e;
   const int full = (ps.c0 - A).sign();
-  // End points of the arc: cos, sin of the roots of psi (or the single point).
-  Ex cl, sl, ch, sh;
   if (A2.sign() == 0 || full >= 0) {
     e.arc = Evaluation::Full;
     e.arc_half_width = 3.14159265358979323846;
-  } else if (e.slack_sign == 0) {
-    e.arc = Evaluation::Point;
-    cl = ch = ps.cc / A;
-    sl = sh = ps.cs / A;
   } else {
-    e.arc = Evaluation::Proper;
-    const Ex root = sqrt(A2 - ps.c0 * ps.c0);
-    cl = (-ps.c0 * ps.cc + ps.cs * root) / A2;
-    sl = (-ps.c0 * ps.cs - ps.cc * root) / A2;
-    ch = (-ps.c0 * ps.cc - ps.cs * root) / A2;
-    sh = (-ps.c0 * ps.cs + ps.cc * root) / A2;
-  }
-  if (e.arc != Evaluation::Full) {
+    e.arc = e.slack_sign == 0 ? Evaluation::Point : Evaluation::Proper;
     e.arc_centre = std::atan2(ps.cs.doubleValue(), ps.cc.doubleValue());
     e.arc_half_width = e.arc == Evaluation::Point ? 0.0 : std::acos(std::clamp(-(ps.c0 / A).doubleValue(), -1.0, 1.0));
   }
+  // The arc's ends are the roots of psi: (cos, sin) = (-c0 (cc, cs) -+ (cs, -cc) sqrt(Z)) / A2 with
+  // Z = A2 - c0^2 >= 0. A margin h at an end is (X +- Y sqrt(Z)) / A2 with
+  // X = h.c0 A2 - c0 (h.cc cc + h.cs cs) and Y = h.cs cc - h.cc cs: its sign needs no root.
+  const Ex Z = A2 - ps.c0 * ps.c0;
+  const double zd = std::sqrt(std::max(0.0, Z.doubleValue())), a2d = A2.doubleValue();
   e.margin_sign = 1;
   e.margin = INFINITY;
   for (int c = 0; c < 12; ++c) {
     const H m = hat(fam.margin[c], s);
-    const Ex amp = sqrt(m.cc * m.cc + m.cs * m.cs);
-    std::vector<std::pair<Ex, double>> values;  // candidate values and their orientations
+    struct Value {
+      int sign;
+      double approx, theta;
+    };
+    std::vector<Value> values;
     if (e.arc != Evaluation::Full) {
-      values.push_back({m.c0 + m.cc * cl + m.cs * sl, std::atan2(sl.doubleValue(), cl.doubleValue())});
-      if (e.arc == Evaluation::Proper)
-        values.push_back({m.c0 + m.cc * ch + m.cs * sh, std::atan2(sh.doubleValue(), ch.doubleValue())});
+      const Ex X = m.c0 * A2 - ps.c0 * (m.cc * ps.cc + m.cs * ps.cs);
+      const Ex Y = m.cs * ps.cc - m.cc * ps.cs;
+      const double xd = X.doubleValue(), yd = Y.doubleValue(), c0d = ps.c0.doubleValue(), ccd = ps.cc.doubleValue(),
+                   csd = ps.cs.doubleValue();
+      for (int end : {-1, 1}) {
+        if (e.arc == Evaluation::Point && end == 1) break;
+        const int sg = e.arc == Evaluation::Point ? X.sign() * A2.sign() : sign_plus_root(X, end > 0 ? Y : -Y, Z);
+        const double th = std::atan2((-c0d * csd + end * ccd * zd) / a2d, (-c0d * ccd - end * csd * zd) / a2d);
+        values.push_back({sg, (xd + end * yd * zd) / a2d, th});
+      }
     }
-    if (amp.sign() > 0 && e.arc != Evaluation::Point) {
+    const Ex amp2 = m.cc * m.cc + m.cs * m.cs;
+    if (amp2.sign() > 0 && e.arc != Evaluation::Point) {
+      const Ex amp = sqrt(amp2);
       // The minimum direction -(cc, cs)/amp lies on the arc iff psi there is >= 0.
       const bool inside = e.arc == Evaluation::Full || (ps.c0 * amp - (ps.cc * m.cc + ps.cs * m.cs)).sign() >= 0;
-      if (inside) values.push_back({m.c0 - amp, std::atan2(-m.cs.doubleValue(), -m.cc.doubleValue())});
+      if (inside) {
+        const Ex v = m.c0 - amp;
+        values.push_back({v.sign(), v.doubleValue(), std::atan2(-m.cs.doubleValue(), -m.cc.doubleValue())});
+      }
     } else if (e.arc == Evaluation::Full) {
-      values.push_back({m.c0, 0.0});
+      values.push_back({m.c0.sign(), m.c0.doubleValue(), 0.0});
     }
-    for (const auto& [v, th] : values) {
-      const int sg = v.sign();
-      const double len = (v * fam.margin_scale[c]).doubleValue();
-      if (sg < e.margin_sign || (sg == e.margin_sign && len < e.margin)) {
-        e.margin_sign = std::min(e.margin_sign, sg);
+    const double scale = fam.margin_scale[c].doubleValue();
+    for (const Value& v : values) {
+      const double len = v.approx * scale;
+      if (v.sign < e.margin_sign || (v.sign == e.margin_sign && len < e.margin)) {
+        e.margin_sign = std::min(e.margin_sign, v.sign);
         e.margin = len;
         e.worst = c;
-        e.worst_theta = th;
+        e.worst_theta = v.theta;
       }
     }
   }
@@ -461,15 +487,31 @@ std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a,
     }
     if (!changed) break;
   }
+  // Keep every interval strictly inside (a, b), so that the cells before the first root and
+  // after the last one have sample points (regression: a single root isolated as all of (a, b)
+  // left the motion without any sample between its ends).
+  for (Root& r : roots)
+    while (r.lo != r.hi && (r.lo <= a || r.hi >= b)) bisect_root(prep[r.candidate], r);
   std::sort(roots.begin(), roots.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
   return roots;
 }
 
 void refine(const Candidate& c, Root& r, const Q& rel) {
   Prepared p = prepare(c.poly, r.lo, r.hi, nullptr);
+  if (degree(p.poly) < 1) return;
+  int slo = peval(p.poly, Ex(r.lo)).sign();
+  const int shi = peval(p.poly, Ex(r.hi)).sign();
   for (int it = 0; it < 4000 && r.lo != r.hi && (r.hi - r.lo) > rel * abs(r.lo); ++it) {
-    if (degree(p.poly) < 1) break;
-    bisect_root(p, r);
+    if (slo != 0 && shi != 0 && slo != shi) {
+      const Q mid = (r.lo + r.hi) / Q(2);
+      const int sm = peval(p.poly, Ex(mid)).sign();
+      if (sm == 0) r.lo = r.hi = mid;
+      else if (sm == slo) r.lo = mid;
+      else r.hi = mid;
+    } else {
+      bisect_root(p, r);
+      slo = peval(p.poly, Ex(r.lo)).sign();
+    }
   }
 }
 

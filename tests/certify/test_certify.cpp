@@ -198,3 +198,22 @@ TEST_CASE("exact MaxICS agrees with floating point on random rational grasps", "
   }
   CHECK(checked >= 8);
 }
+
+TEST_CASE("regression: a violation strictly inside a step is found (a root isolated as all of (0, 1))", "[certify]") {
+  // A closing move found by search with the kernel: caged at both ends, but the enclosure
+  // breaks in the middle and the violating orientations leave the arc before the end. The
+  // certifier once isolated a single root as the whole interval (0, 1) and sampled no cell.
+  const std::string scene = R"("polygon": [[0.94892042268438448, 0.018814434288974946], [0.096925489079673799, 1.2633303471164992],
+      [-0.059349130871856504, 1.182289467843227], [-0.57561018439686906, 0.70151415256284633],
+      [-1.0372751743971458, -0.50871589439623566], [0.12605282112426508, -1.1392702726269559],
+      [0.4880182813922842, -0.8101075439932961]],
+    "disc_radius": 0, "object_pose": [0, 0, 0], "contact_edges": [4, 0, 3],
+    "discs": [[-0.29259127105704474, -0.9123552984888174], [0.8046366749285131, 0.43978613962768992],
+              [-0.6784024274055829, 0.43205259822764713]])";
+  const auto rep = certify::certify_plan(parse(plan_text(scene, R"({"disc": 2, "to": [-0.32797672499894104, 0.59388568390485597]})")));
+  REQUIRE(rep.verdict == Verdict::Refuted);
+  REQUIRE(rep.steps[0].witness);
+  CHECK(rep.steps[0].witness->s > 0.0);
+  CHECK(rep.steps[0].witness->s < 1.0);
+  CHECK(rep.steps[0].witness->kind == "crossing");
+}

@@ -1,0 +1,86 @@
+// Exact certification speed against floating point: the demo plan, one caged step, MaxICS.
+#include <benchmark/benchmark.h>
+
+#include "ics/certify/certify.hpp"
+#include "ics/kernel/max_ics.hpp"
+#include "ics/planner/manipulation.hpp"
+
+using namespace ics;
+
+namespace {
+/// The demo plan as written (r = 0.05, direct method), re-read from its JSON text.
+const io::PlanSpec& demo_plan() {
+  static const io::PlanSpec p = [] {
+    const planner::PlanResult r = planner::plan_manipulation(planner::paper_demo_scene(0.05), planner::paper_demo_goal(), {});
+    return io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(r.plan))));
+  }();
+  return p;
+}
+
+/// A one-step plan: the first translation release of the demo, from the configuration it starts in.
+const io::PlanSpec& one_step_plan(size_t* index_out = nullptr) {
+  static size_t index = 0;
+  static const io::PlanSpec p = [] {
+    const io::PlanSpec& d = demo_plan();
+    io::PlanSpec one = d;
+    for (size_t i = 0; i < d.steps.size(); ++i)
+      if (d.steps[i].label.rfind("translate: release", 0) == 0) {
+        index = i;
+        break;
+      }
+    for (size_t i = 0; i < index; ++i) (*one.scene.discs)[d.steps[i].disc] = d.steps[i].to;
+    one.scene.object_pose = *d.steps[index - 1].object_pose;
+    one.steps = {d.steps[index]};
+    return one;
+  }();
+  if (index_out) *index_out = index;
+  return p;
+}
+}  // namespace
+
+static void BM_CertifyDemoPlanExact(benchmark::State& state) {
+  const io::PlanSpec& p = demo_plan();
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p).verdict);
+  state.counters["steps"] = static_cast<double>(p.steps.size());
+}
+BENCHMARK(BM_CertifyDemoPlanExact)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifyOneStepExact(benchmark::State& state) {
+  const io::PlanSpec& p = one_step_plan();
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p).verdict);
+}
+BENCHMARK(BM_CertifyOneStepExact)->Unit(benchmark::kMillisecond);
+
+static void BM_CheckOneStepFp(benchmark::State& state) {
+  const io::PlanSpec& p = one_step_plan();
+  const kernel::Scene s = io::to_kernel(p.scene);
+  const auto frame = kernel::make_cage_frame(s);
+  const kernel::Vec2 to(p.steps[0].to[0].value, p.steps[0].to[1].value);
+  const int k = p.steps[0].disc;
+  const double len = (to - s.discs[k]).norm();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(kernel::max_ics(*frame, s.discs, s.object_pose.theta, k, (to - s.discs[k]) / len, 1e-9).max_ics >= len);
+}
+BENCHMARK(BM_CheckOneStepFp)->Unit(benchmark::kMicrosecond);
+
+static void BM_MaxIcsExact30Digits(benchmark::State& state) {
+  const io::PlanSpec& p = one_step_plan();
+  for (auto _ : state)
+    benchmark::DoNotOptimize(certify::exact_max_ics_towards(p.scene, p.steps[0].disc, p.steps[0].to, 30).value);
+}
+BENCHMARK(BM_MaxIcsExact30Digits)->Unit(benchmark::kMillisecond);
+
+static void BM_MaxIcsFpSameInstance(benchmark::State& state) {
+  const io::PlanSpec& p = one_step_plan();
+  const kernel::Scene s = io::to_kernel(p.scene);
+  const int k = p.steps[0].disc;
+  const kernel::Vec2 to(p.steps[0].to[0].value, p.steps[0].to[1].value);
+  for (auto _ : state) benchmark::DoNotOptimize(kernel::max_ics(s, k, to - s.discs[k]).max_ics);
+}
+BENCHMARK(BM_MaxIcsFpSameInstance)->Unit(benchmark::kMicrosecond);
+
+static void BM_PlanDemo(benchmark::State& state) {
+  const kernel::Scene s = planner::paper_demo_scene(0);
+  for (auto _ : state) benchmark::DoNotOptimize(planner::plan_manipulation(s, planner::paper_demo_goal(), {}).status);
+}
+BENCHMARK(BM_PlanDemo)->Unit(benchmark::kMillisecond);
