@@ -40,6 +40,16 @@ check "closes the grasp" maxics "$cases/../../../data/paper-triangle.json" --dis
 check "--dir" maxics "$cases/../../../data/paper-triangle.json" --disc 0 --dir 0,x
 check "--dir" maxics "$cases/../../../data/paper-triangle.json" --disc 0 --dir 1
 check "cannot" curves "$cases/../../../data/paper-triangle.json" --disc 0 --dir 0,-1 --svg /proc/forbidden/x.svg
+check "unknown format" certify "$cases/plan-unknown-format.json"
+check "steps[0].disc: disc 3 does not exist" certify "$cases/plan-missing-disc.json"
+check "steps[1].approach" certify "$cases/plan-late-approach.json"
+check "does not start caged" certify "$cases/plan-not-caged.json"
+check "is a directory" certify "$cases"
+check "exists; pass --force" plan "$cases/../../../data/paper-triangle.json" --goal 0,0,1 -o "$cases/plan-certified.json"
+check "--goal" plan "$cases/../../../data/paper-triangle.json" --goal 0,0 -o /tmp/never-written.json
+check "--method" plan "$cases/../../../data/paper-triangle.json" --goal 0,0,1 --method fast -o /tmp/never-written.json
+check "positively span" grasp "$cases/parallel.json"
+check "closes it" maxics "$cases/../../../data/rational-triangle.json" --disc 0 --dir 0,1 --exact
 check "required" maxics
 check "ics --help" frobnicate
 echo "cli bad input: $((n - fail)) passed, $fail failed"

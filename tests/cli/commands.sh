@@ -14,5 +14,20 @@ ok '"$ics" maxics "$data/pentagon-loose.json" --disc 1 --dir 1,0 > /dev/null'
 ok '"$ics" curves "$data/paper-triangle.json" --disc 0 --dir 0,-1 --svg "$tmp/c.svg" > /dev/null && grep -q "<svg" "$tmp/c.svg"'
 ok '"$ics" show "$data/pentagon-loose.json" --svg "$tmp/s.svg" > /dev/null && grep -q "<polygon" "$tmp/s.svg"'
 ok '"$ics" demo --out "$tmp/demo" > /dev/null && [ -s "$tmp/demo/curves.svg" ]'
+# Exit statuses of certify: 0 certified, 3 critical, 1 refuted.
+cases="$data/../tests/cli/cases"
+"$ics" certify "$cases/plan-certified.json" > /dev/null; st=$?; ok '[ $st -eq 0 ]'
+"$ics" certify "$cases/plan-critical.json" > /dev/null; st=$?; ok '[ $st -eq 3 ]'
+"$ics" certify "$cases/plan-refuted.json" > /dev/null; st=$?; ok '[ $st -eq 1 ]'
+out=$("$ics" certify "$cases/plan-refuted.json" --json --fp)
+ok '[[ "$out" == *"\"verdict\": \"refuted\""* && *"\"first_failure\": 1"* ]]'
+ok '[[ "$out" == *"\"fp_disagreements\""* ]]'
+out=$("$ics" maxics "$cases/../../../data/rational-triangle.json" --disc 0 --dir 0,-1 --exact --json)
+ok '[[ "$out" == *"\"max_ics\": \"1.09807621135331594029116951225\""* ]]'
+# Plans: written, certified; an existing file is not replaced without --force.
+"$ics" plan "$data/paper-triangle-grasp-r0.05.json" --goal 0.5,0.2,0.3 -o "$tmp/p.json" > /dev/null
+ok '[ -s "$tmp/p.json" ]'
+ok '"$ics" plan "$data/paper-triangle-grasp-r0.05.json" --goal 0.5,0.2,0.3 -o "$tmp/p.json" --force > /dev/null'
+ok '"$ics" grasp "$data/pentagon-loose.json" --top 3 --json > /dev/null'
 echo "cli commands: $((n - fail)) passed, $fail failed"
 [ "$fail" -eq 0 ]
