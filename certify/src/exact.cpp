@@ -89,7 +89,9 @@ Poly prem(Poly a, const Poly& b) {
   while (static_cast<int>(a.size()) - 1 >= db && !a.empty()) {
     const int da = static_cast<int>(a.size()) - 1;
     const Ex f = a.back() / b.back();
-    for (int i = 0; i <= db; ++i) a[da - db + i] = a[da - db + i] - f * b[i];
+    // The leading term cancels by construction: drop it instead of proving it zero (an exact
+    // zero test of an expression is CORE's most expensive operation).
+    for (int i = 0; i < db; ++i) a[da - db + i] = a[da - db + i] - f * b[i];
     a.pop_back();
     trim(a);
   }
@@ -442,7 +444,12 @@ std::vector<Candidate> candidates(const Family& fam) {
   for (int c = 0; c < 12; ++c) {
     const LH& m = fam.margin[c];
     if (!(m.b.c0 == Ex(0) && m.b.cc == Ex(0) && m.b.cs == Ex(0))) out.push_back({extremum(m), c, "interior"});
-    // m = 0 and psi = 0: cos, sin by Cramer, then cos^2 + sin^2 = 1.
+    // m = 0 and psi = 0: cos, sin by Cramer, then cos^2 + sin^2 = 1. Where psi = 0 the slice
+    // is a point, so both crossings on line i coincide: (i, j, end) and (i, j', end) meet the
+    // contact curve at the same motion parameters and one of them suffices (the other would
+    // only add equal roots, whose equality is expensive to prove).
+    const Condition& cd = fam.condition[c];
+    if (cd.j != (cd.i + 1) % 3) continue;
     const Poly A = lin(m.a.c0, m.b.c0), B = lin(m.a.cc, m.b.cc), C = lin(m.a.cs, m.b.cs);
     const Poly cn = padd(pmul(C, D), pmul(A, F), -1), sn = padd(pmul(A, E), pmul(B, D), -1),
                det = padd(pmul(B, F), pmul(C, E), -1);
