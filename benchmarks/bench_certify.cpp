@@ -4,6 +4,9 @@
 #include "ics/certify/certify.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "oracle.hpp"
+
+#include <random>
 
 using namespace ics;
 
@@ -84,3 +87,19 @@ static void BM_PlanDemo(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(planner::plan_manipulation(s, planner::paper_demo_goal(), {}).status);
 }
 BENCHMARK(BM_PlanDemo)->Unit(benchmark::kMillisecond);
+
+/// Random 8-gons (fixed seeds), best grasp, home positions 2 out, random goal: one instance
+/// per argument, so the report lists each (median and worst over the arguments).
+static void BM_PlanRandom8gon(benchmark::State& state) {
+  std::mt19937 rng(1000 + static_cast<unsigned>(state.range(0)));
+  std::uniform_real_distribution<double> U(-1, 1);
+  const auto poly = oracle::random_convex_polygon(rng, 8);
+  const planner::GraspResult g = planner::select_grasps(poly, 0.02, 1, {});
+  kernel::Scene s = planner::place_grasp(poly, 0.02, {0, 0, 0}, g.grasps[0]);
+  for (int i = 0; i < 3; ++i) s.discs[i] -= 2.0 * kernel::inward_normal(poly, s.contact_edges[i]);
+  const kernel::Pose goal{3 * U(rng), 3 * U(rng), 3 * U(rng)};
+  planner::Status st = planner::Status::Solved;
+  for (auto _ : state) st = planner::plan_manipulation(s, goal, {}).status;
+  state.counters["solved"] = st == planner::Status::Solved ? 1 : 0;
+}
+BENCHMARK(BM_PlanRandom8gon)->DenseRange(0, 11)->Unit(benchmark::kMillisecond);
