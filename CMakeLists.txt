@@ -24,6 +24,14 @@ find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
 
+if(ICS_BUILD_TESTS)
+  # Before any find_package(CGAL): CGAL's CMake files declare BUILD_TESTING with default OFF,
+  # which would make include(CTest) skip enable_testing() on a fresh configure.
+  set(BUILD_TESTING ON CACHE BOOL "Build the tests" FORCE)
+  include(CTest)
+  enable_testing()
+endif()
+
 add_subdirectory(kernel)
 add_subdirectory(io)
 add_subdirectory(planner)
@@ -32,7 +40,6 @@ add_subdirectory(apps)
 
 if(ICS_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
-  include(CTest)
   include(Catch)
   add_subdirectory(tests)
 endif()
