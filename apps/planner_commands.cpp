@@ -127,6 +127,17 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   const io::SceneSpec spec = io::load_scene(path);
   const k::Scene s = io::to_kernel(spec);
   const auto g = parse_tuple(goal_text, 3, "--goal");
+  if (spec.grasp_at) {
+    // A grasp given as contact fractions must immobilize the object: its normals must meet.
+    if (auto e = k::validate_scene(s)) throw io::InputError(e->field, e->message);
+    std::string why;
+    const auto frame = k::make_cage_frame(s, &why);
+    if (!frame) throw io::InputError("grasp.edges", why);
+    const k::ImmobilizationCheck im = k::immobilization(*frame, s.discs);
+    if (std::abs(im.gap) > k::kDefaultOverlapTolerance * k::diameter(s.polygon))
+      throw io::InputError("grasp.at", "the grasp is not immobilizing: the contact normals do not meet (the slice "
+                                       "stays open by " + std::to_string(im.gap) + "); use `ics grasp` to find one");
+  }
   pl::Options o;
   o.method = parse_method(method);
   double seconds = 0;

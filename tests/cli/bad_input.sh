@@ -50,6 +50,7 @@ check "--goal" plan "$cases/../../../data/paper-triangle.json" --goal 0,0 -o /tm
 check "--method" plan "$cases/../../../data/paper-triangle.json" --goal 0,0,1 --method fast -o /tmp/never-written.json
 check "positively span" grasp "$cases/parallel.json"
 check "closes it" maxics "$cases/../../../data/rational-triangle.json" --disc 0 --dir 0,1 --exact
+check "grasp.at: the grasp is not immobilizing" plan "$cases/../../../data/pentagon-loose.json" --goal 0,0,1 -o /tmp/never-written.json
 check "required" maxics
 check "ics --help" frobnicate
 echo "cli bad input: $((n - fail)) passed, $fail failed"
