@@ -447,16 +447,16 @@ ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, cons
     throw io::InputError("discs", "the discs overlap the object exactly (by " + std::to_string(-start.slack) +
                                       "): the exact slice is empty (the exact certifier has no tolerance)");
   if (start.margin_sign < 0) throw io::InputError("discs", "not caged: the start configuration is not an ICS region");
-  // Every real root of the candidates lies below the Cauchy bound; take a safe rational above it.
+  // Every real root of a candidate lies below its Cauchy bound 1 + max |a_i / a_n|: take the
+  // smallest power of two above all of them, compared exactly.
   const std::vector<Candidate> cands = candidates(fam);
-  double bound = 1.0;
+  Q B(2);
   for (const auto& c : cands) {
     const int d = degree(c.poly);
     if (d < 1) continue;
-    const double lead = std::abs(c.poly[d].doubleValue());
-    for (int i = 0; i < d; ++i) bound = std::max(bound, 1.0 + 2.0 * std::abs(c.poly[i].doubleValue()) / lead);
+    for (int i = 0; i < d; ++i)
+      while (Ex(B) < Ex(1) + abs(c.poly[i] / c.poly[d])) B = B * Q(2);
   }
-  const Q B = rational_of_double(4.0 * bound + 1.0);
   // Search windows (0, W] that double up to B: the walk in a window is exact, so the window
   // only saves work (most events lie well below the Cauchy bound).
   Q extent(0);

@@ -24,23 +24,32 @@ Edge edge(const Scene& s, int i) {
   E.n = Vec2(-t.y(), t.x());
   return E;
 }
-}  // namespace
 
-SliceGeometry slice_geometry(const Scene& s, const std::array<Vec2, 3>& q, double theta) {
-  // Disc i touches the grown edge line when the object's translation t satisfies
-  // (R n_i) . (Q_i - t) = n_i . a_i - r   (the centre is r outside the edge's line).
+/// The three contact lines at theta in translation space: (R n_i) . t = h_i, where disc i
+/// touches the grown edge: (R n_i) . (Q_i - t) = n_i . a_i - r (the centre r outside the line).
+struct Lines {
   std::array<Vec2, 3> N;
   std::array<double, 3> h;
   std::array<Edge, 3> E;
-  for (int i = 0; i < 3; ++i) {
-    E[i] = edge(s, i);
-    N[i] = rot(theta, E[i].n);
-    h[i] = N[i].dot(q[i]) - (E[i].n.dot(E[i].a) - s.disc_radius);
+  Lines(const Scene& s, const std::array<Vec2, 3>& q, double theta) {
+    for (int i = 0; i < 3; ++i) {
+      E[i] = edge(s, i);
+      N[i] = rot(theta, E[i].n);
+      h[i] = N[i].dot(q[i]) - (E[i].n.dot(E[i].a) - s.disc_radius);
+    }
   }
-  auto meet = [&](int i, int j) {
+  Vec2 meet(int i, int j) const {
     const double det = cross(N[i], N[j]);
     return Vec2((h[i] * N[j].y() - h[j] * N[i].y()) / det, (N[i].x() * h[j] - N[j].x() * h[i]) / det);
-  };
+  }
+};
+}  // namespace
+
+SliceGeometry slice_geometry(const Scene& s, const std::array<Vec2, 3>& q, double theta) {
+  const Lines L(s, q, theta);
+  const auto& N = L.N;
+  const auto& E = L.E;
+  auto meet = [&](int i, int j) { return L.meet(i, j); };
   SliceGeometry g;
   const Vec2 t01 = meet(0, 1);
   // Free side of line 2: the disc centre is outside: (R n_2).(Q_2 - t) <= n_2.a_2 - r.
@@ -97,17 +106,9 @@ double min_margin_on(const Scene& s, const std::array<Vec2, 3>& q, double lo, do
 namespace {
 /// Slack of line 2 at the crossing of lines 0 and 1 (>= 0: the slice is non-empty).
 double third_line_slack(const Scene& s, const std::array<Vec2, 3>& q, double theta) {
-  std::array<Vec2, 3> N;
-  std::array<double, 3> h;
-  std::array<Edge, 3> E;
-  for (int i = 0; i < 3; ++i) {
-    E[i] = edge(s, i);
-    N[i] = rot(theta, E[i].n);
-    h[i] = N[i].dot(q[i]) - (E[i].n.dot(E[i].a) - s.disc_radius);
-  }
-  const double det = cross(N[0], N[1]);
-  const Vec2 t((h[0] * N[1].y() - h[1] * N[0].y()) / det, (N[0].x() * h[1] - N[1].x() * h[0]) / det);
-  return (E[2].n.dot(E[2].a) - s.disc_radius) - N[2].dot(q[2] - t);
+  const Lines L(s, q, theta);
+  const Vec2 t = L.meet(0, 1);
+  return (L.E[2].n.dot(L.E[2].a) - s.disc_radius) - L.N[2].dot(q[2] - t);
 }
 
 double argmax_slack(const Scene& s, const std::array<Vec2, 3>& q) {
@@ -179,15 +180,8 @@ bool move_caged(const Scene& s, std::array<Vec2, 3> q, int k, const Vec2& to, in
 
 kernel::Pose immobilized_pose(const Scene& s, const std::array<Vec2, 3>& q) {
   const double th = argmax_slack(s, q);
-  std::array<Vec2, 3> N;
-  std::array<double, 3> h;
-  for (int i = 0; i < 2; ++i) {
-    const Edge E = edge(s, i);
-    N[i] = rot(th, E.n);
-    h[i] = N[i].dot(q[i]) - (E.n.dot(E.a) - s.disc_radius);
-  }
-  const double det = cross(N[0], N[1]);
-  return {(h[0] * N[1].y() - h[1] * N[0].y()) / det, (N[0].x() * h[1] - N[1].x() * h[0]) / det, th};
+  const Vec2 t = Lines(s, q, th).meet(0, 1);
+  return {t.x(), t.y(), th};
 }
 
 double brute_force_max_ics(const Scene& s, int k, const Vec2& dir, double step_rel, double rel_tol) {
