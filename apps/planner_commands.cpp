@@ -146,6 +146,7 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   write_output(out, io::plan_to_json(pl::to_plan_spec(r.plan)) + "\n", force, {path});
   if (!svg_dir.empty()) write_pictures(r, svg_dir, path);
   json j = plan_summary(r, o.method, seconds);
+  j.erase("plan_seconds");  // byte-identical output run to run; the text report gives the time
   j["plan"] = out;
   if (r.captured)
     j["capture"] = {{"closing_disc", r.capture.closing_disc},

@@ -3,6 +3,8 @@
 set -euo pipefail
 packages=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
           catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev)
+# `install-deps.sh fuzz` adds what the libFuzzer build needs.
+if [ "${1:-}" = "fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -6,7 +6,7 @@ target_link_libraries(ics_test_support PUBLIC ics::kernel)
 function(ics_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ics_test_support ics::kernel ics::io Catch2::Catch2WithMain)
-  catch_discover_tests(${name})
+  catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
 endfunction()
 
 ics_test(test_kernel
@@ -15,13 +15,15 @@ ics_test(test_kernel
   kernel/test_scene.cpp
   kernel/test_cage.cpp
   kernel/test_max_ics.cpp)
-ics_test(test_io io/test_number.cpp io/test_scene_io.cpp)
+ics_test(test_io io/test_number.cpp io/test_scene_io.cpp io/test_hostile.cpp)
 ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp)
 target_link_libraries(test_planner PRIVATE ics::planner)
-ics_test(test_certify certify/test_certify.cpp)
+ics_test(test_certify certify/test_certify.cpp certify/test_soundness.cpp)
 target_link_libraries(test_certify PRIVATE ics::planner ics::certify)
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:ics>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
 add_test(NAME cli_commands COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/commands.sh $<TARGET_FILE:ics>
+         ${CMAKE_SOURCE_DIR}/data)
+add_test(NAME cli_determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.sh $<TARGET_FILE:ics>
          ${CMAKE_SOURCE_DIR}/data)

@@ -251,29 +251,31 @@ Frame make_frame(const io::SceneSpec& s) {
   f.radius = r;
   if (r < Q(0)) throw io::InputError("disc_radius", "must be >= 0");
   f.r = Ex(r);
-  // Strict convexity and orientation, exactly.
+  // Strict convexity and orientation, exactly, in O(n): no repeated consecutive vertices, every
+  // turn strictly left, and the edge directions wind once (they cross the direction (1, 0)
+  // exactly once going counter-clockwise).
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j)
-      if (f.polygon[i].x == f.polygon[j].x && f.polygon[i].y == f.polygon[j].y)
-        throw io::InputError("polygon", "vertices " + std::to_string(i) + " and " + std::to_string(j) + " are repeated");
+    if (f.polygon[i].x == f.polygon[(i + 1) % n].x && f.polygon[i].y == f.polygon[(i + 1) % n].y)
+      throw io::InputError("polygon", "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) + " are repeated");
   Ex area2(0);
   for (size_t i = 0; i < n; ++i) area2 = area2 + cross(f.polygon[i], f.polygon[(i + 1) % n]);
+  int wraps = 0;
   for (size_t i = 0; i < n; ++i) {
-    const Ex turn = cross(sub(f.polygon[(i + 1) % n], f.polygon[i]), sub(f.polygon[(i + 2) % n], f.polygon[(i + 1) % n]));
-    if (turn.sign() == 0)
+    const P2 d0 = sub(f.polygon[(i + 1) % n], f.polygon[i]);
+    const P2 d1 = sub(f.polygon[(i + 2) % n], f.polygon[(i + 1) % n]);
+    const int turn = cross(d0, d1).sign();
+    if (turn == 0)
       throw io::InputError("polygon", "vertices " + std::to_string(i) + ", " + std::to_string((i + 1) % n) + ", " +
                                           std::to_string((i + 2) % n) + " are collinear (exactly)");
-    if (turn.sign() < 0)
+    if (turn < 0)
       throw io::InputError("polygon", area2.sign() < 0 ? "vertices are clockwise; list them counter-clockwise"
                                                        : "is not convex (exactly) at vertex " + std::to_string((i + 1) % n));
+    // Directions with angle in [0, pi) are "upper". With every turn left and below pi, each
+    // passage from lower to upper crosses the angle 0 once: their count is the winding number.
+    auto upper = [](const P2& d) { return d.y.sign() > 0 || (d.y.sign() == 0 && d.x.sign() > 0); };
+    if (!upper(d0) && upper(d1)) ++wraps;
   }
-  // A convex polygon turns by exactly 2 pi: every vertex must lie left of every edge.
-  for (size_t e = 0; e < n; ++e)
-    for (size_t v = 0; v < n; ++v) {
-      if (v == e || v == (e + 1) % n) continue;
-      if (cross(sub(f.polygon[(e + 1) % n], f.polygon[e]), sub(f.polygon[v], f.polygon[e])).sign() <= 0)
-        throw io::InputError("polygon", "is self-intersecting or not strictly convex (exactly)");
-    }
+  if (wraps != 1) throw io::InputError("polygon", "is self-intersecting: it winds " + std::to_string(wraps) + " times");
   for (int i = 0; i < 3; ++i) {
     const int e = s.contact_edges[i];
     if (e < 0 || e >= static_cast<int>(n))

@@ -62,6 +62,9 @@ Number parse_number(const std::string& text, const std::string& field, size_t ma
     n.value = num / den;
   }
   if (!std::isfinite(n.value)) throw InputError(field, "number out of double range: \"" + text.substr(0, 40) + "\"");
+  // Geometry squares its numbers: keep magnitudes where squares stay normal doubles.
+  if (std::abs(n.value) > kMaxMagnitude || (n.value != 0.0 && std::abs(n.value) < kMinMagnitude))
+    throw InputError(field, "magnitude of \"" + text.substr(0, 40) + "\" is outside [1e-100, 1e100] (or exactly 0)");
   return n;
 }
 

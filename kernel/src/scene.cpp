@@ -31,9 +31,27 @@ Vec2 disc_centre_on_edge(const std::vector<Vec2>& polygon, int e, double f, doub
 }
 
 double diameter(const std::vector<Vec2>& polygon) {
+  const size_t n = polygon.size();
   double d = 0.0;
-  for (size_t i = 0; i < polygon.size(); ++i)
-    for (size_t j = i + 1; j < polygon.size(); ++j) d = std::max(d, (polygon[i] - polygon[j]).norm());
+  if (n <= 16) {
+    for (size_t i = 0; i < n; ++i)
+      for (size_t j = i + 1; j < n; ++j) d = std::max(d, (polygon[i] - polygon[j]).norm());
+    return d;
+  }
+  // Rotating calipers on a convex counter-clockwise polygon: O(n). The inner loop is bounded
+  // so that a polygon that is not convex cannot make it spin.
+  size_t j = 1;
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % n];
+    for (size_t guard = 0; guard < n; ++guard) {
+      const Vec2& c = polygon[j];
+      const Vec2& c1 = polygon[(j + 1) % n];
+      if (cross(b - a, c1 - a) > cross(b - a, c - a)) j = (j + 1) % n;
+      else break;
+    }
+    d = std::max({d, (a - polygon[j]).norm(), (b - polygon[j]).norm()});
+  }
   return d;
 }
 
@@ -86,10 +104,12 @@ std::optional<ValidationError> validate_polygon(const std::vector<Vec2>& poly) {
   for (size_t i = 0; i < n; ++i)
     if (!std::isfinite(poly[i].x()) || !std::isfinite(poly[i].y()))
       return ValidationError{idx("polygon", i), "is not a finite number"};
+  // Consecutive repeats only: with every turn strictly left and one winding (both checked
+  // below) no other vertex can repeat, and the check stays O(n) for 10^5 vertices.
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j)
-      if (poly[i] == poly[j])
-        return ValidationError{"polygon", "vertices " + std::to_string(i) + " and " + std::to_string(j) + " are repeated"};
+    if (poly[i] == poly[(i + 1) % n])
+      return ValidationError{"polygon", "vertices " + std::to_string(i) + " and " + std::to_string((i + 1) % n) +
+                                            " are repeated"};
   for (size_t i = 0; i < n; ++i) {
     const Vec2& a = poly[i];
     const Vec2& b = poly[(i + 1) % n];

@@ -101,6 +101,11 @@ GraspResult select_grasps(const std::vector<Vec2>& polygon, double r, int top, c
     return res;
   }
   const int n = static_cast<int>(polygon.size());
+  if (n > kMaxGraspVertices) {
+    res.message = "polygon: grasp selection searches all edge triples; at most " + std::to_string(kMaxGraspVertices) +
+                  " vertices (got " + std::to_string(n) + ")";
+    return res;
+  }
   std::vector<Grasp> all;
   int spanning = 0;
   for (int i = 0; i < n; ++i)

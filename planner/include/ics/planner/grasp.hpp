@@ -32,6 +32,9 @@ struct GraspResult {
 /// positively span or no point's feet all lie inside the edges.
 GraspResult grasp_on_edges(const std::vector<Vec2>& polygon, const std::array<int, 3>& edges);
 
+/// select_grasps examines every edge triple: polygons with more vertices are refused.
+constexpr int kMaxGraspVertices = 150;
+
 /// All edge triples whose normals positively span, each with its LP grasp, ranked by the
 /// smallest per-cycle translation over the three inward-normal directions (grasps with the
 /// best end margin are ranked; at most `top` are returned). Infeasible lists why.
