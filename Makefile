@@ -46,7 +46,9 @@ fuzz: deps
 	@for t in $(FUZZ_TARGETS); do \
 	  mkdir -p build-fuzz/corpus-$$t && cp fuzz/corpus/$$t/* build-fuzz/corpus-$$t/ && \
 	  (cd build-fuzz && ./fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=20 -rss_limit_mb=4096 \
-	     -print_final_stats=1 corpus-$$t 2>&1 | tail -3) || exit 1; \
+	     -print_final_stats=1 corpus-$$t > fuzz-$$t.log 2>&1); status=$$?; \
+	  tail -3 build-fuzz/fuzz-$$t.log; \
+	  if [ $$status -ne 0 ]; then echo "fuzz_$$t FAILED (see build-fuzz/fuzz-$$t.log)"; exit 1; fi; \
 	  echo "fuzz_$$t: $(FUZZ_SECONDS) s without a crash"; \
 	done
 
