@@ -132,6 +132,28 @@ int run_certify(const std::string& path, bool as_json, bool fp) {
 
 }  // namespace
 
+namespace {
+int run_explain(const std::string& path, bool as_json) {
+  const io::JsonValue doc = io::parse_json(io::read_file(path));
+  const bool is_plan = doc.type == io::JsonValue::Type::Object && doc.find("format");
+  const std::vector<ce::Degeneracy> ds =
+      is_plan ? ce::explain_plan(io::parse_plan(doc)) : ce::explain_scene(io::parse_scene(doc));
+  if (as_json) {
+    json arr = json::array();
+    for (const auto& d : ds)
+      arr.push_back({{"kind", d.kind}, {"step", d.step < 0 ? json(nullptr) : json(d.step)}, {"where", d.where}, {"meaning", d.meaning}});
+    std::cout << json{{"input", is_plan ? "plan" : "scene"}, {"degeneracies", arr}, {"arithmetic", "exact"}}.dump(2) << "\n";
+    return 0;
+  }
+  if (ds.empty()) std::printf("%s: no degeneracy (decided exactly)\n", path.c_str());
+  for (const auto& d : ds) {
+    if (d.step >= 0) std::printf("step %d: ", d.step);
+    std::printf("%s: %s\n    meaning: %s\n", d.kind.c_str(), d.where.c_str(), d.meaning.c_str());
+  }
+  return 0;
+}
+}  // namespace
+
 void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
     std::string plan;
@@ -144,6 +166,11 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   c->add_flag("--fp", o->fp, "also make the checks in floating point and report where they differ");
   c->footer("Exit status: 0 certified, 3 critical (caged with zero margin), 1 refuted, 2 invalid input.");
   c->callback([o, &action] { action = [o] { return run_certify(o->plan, o->json, o->fp); }; });
+
+  auto* x = app.add_subcommand("explain", "report, exactly, every degeneracy of a scene or a plan");
+  x->add_option("input", o->plan, "scene or plan file")->required();
+  x->add_flag("--json", o->json, "print one JSON object");
+  x->callback([o, &action] { action = [o] { return run_explain(o->plan, o->json); }; });
 }
 
 }  // namespace ics::apps

@@ -33,6 +33,7 @@ namespace ics::apps {
 nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bool print);
 void add_planner_commands(CLI::App& app, std::function<int()>& action);
 void add_certify_commands(CLI::App& app, std::function<int()>& action);
+void add_bench_command(CLI::App& app, std::function<int()>& action);
 /// The plan's verdict from the floating-point kernel (with its tolerance).
 std::string fp_plan_verdict(const io::PlanSpec& plan);
 /// Floating-point verdicts per step; *start receives the start's.

@@ -460,7 +460,8 @@ std::vector<Candidate> candidates(const Family& fam) {
   return out;
 }
 
-std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a, const Q& b) {
+std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a, const Q& b,
+                                std::vector<std::pair<int, int>>* proven_equal) {
   std::vector<Prepared> prep;
   std::vector<Root> roots;
   for (size_t i = 0; i < cands.size(); ++i) {
@@ -486,6 +487,7 @@ std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a,
           if (lo < hi && count(pg, lo, hi) >= 1) {
             y.lo = x.lo = lo;
             y.hi = x.hi = hi;  // the same root: keep both, identical intervals
+            if (proven_equal) proven_equal->push_back({x.candidate, y.candidate});
             continue;
           }
         }
@@ -503,6 +505,17 @@ std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a,
     while (r.lo != r.hi && (r.lo <= a || r.hi >= b)) bisect_root(prep[r.candidate], r);
   std::sort(roots.begin(), roots.end(), [](const Root& x, const Root& y) { return x.lo < y.lo; });
   return roots;
+}
+
+bool is_multiple_root(const Candidate& c, const Root& r) {
+  Poly p = c.poly;
+  trim(p);
+  if (degree(p) < 2) return false;
+  const Poly g = pgcd(p, derivative(p));
+  if (degree(g) < 1) return false;
+  if (r.lo == r.hi) return peval(g, Ex(r.lo)) == Ex(0);
+  Prepared pg = prepare(g, r.lo, r.hi, nullptr);
+  return count(pg, r.lo, r.hi) >= 1;
 }
 
 void refine(const Candidate& c, Root& r, const Q& rel) {

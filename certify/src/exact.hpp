@@ -106,7 +106,10 @@ struct Root {
 };
 /// Real roots in the open interval (a, b), isolated with Sturm sequences over exact numbers,
 /// then refined until roots of different polynomials are disjoint or proven equal.
-std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a, const Q& b);
+std::vector<Root> isolate_roots(const std::vector<Candidate>& cands, const Q& a, const Q& b,
+                                std::vector<std::pair<int, int>>* proven_equal = nullptr);
+/// Whether the root in r is a multiple root of its candidate (gcd with the derivative).
+bool is_multiple_root(const Candidate& c, const Root& r);
 /// Narrows a root's interval to relative width below tol.
 void refine(const Candidate& c, Root& r, const Q& rel_width);
 

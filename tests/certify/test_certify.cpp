@@ -2,6 +2,7 @@
 // degeneracies, r > 0, and exact MaxICS against floating point.
 #include <catch2/catch.hpp>
 #include <random>
+#include <set>
 
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
@@ -216,4 +217,40 @@ TEST_CASE("regression: a violation strictly inside a step is found (a root isola
   CHECK(rep.steps[0].witness->s > 0.0);
   CHECK(rep.steps[0].witness->s < 1.0);
   CHECK(rep.steps[0].witness->kind == "crossing");
+}
+
+TEST_CASE("explain: every constructed degeneracy is named exactly", "[certify][explain]") {
+  auto kinds = [](const std::vector<certify::Degeneracy>& ds) {
+    std::set<std::string> k;
+    for (const auto& d : ds) k.insert(d.kind);
+    return k;
+  };
+  // Exactly immobilizing (rational midpoints of a rational triangle), no edge-end contact.
+  const auto tri = certify::explain_scene(parse(plan_text(kTriangle, "")).scene);
+  CHECK(kinds(tri) == std::set<std::string>{"exactly-immobilizing"});
+  // Contacts exactly at edge ends.
+  const std::string ends = R"("polygon": [[0,0],[4,0],[2,4]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[2,0],[4,0],[0,0]], "contact_edges": [0,1,2])";
+  CHECK(kinds(certify::explain_scene(parse(plan_text(ends, "")).scene)).count("contact-at-edge-end") == 1);
+  // Anti-parallel contacted edges.
+  const std::string rect = R"("polygon": [[0,0],[2,0],[2,1],[0,1]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[1,0],[2,"0.5"],[1,1]], "contact_edges": [0,1,2])";
+  const auto par = certify::explain_scene(parse(plan_text(rect, "")).scene);
+  REQUIRE(par.size() == 1);
+  CHECK(par[0].kind == "parallel-edges");
+  CHECK_THAT(par[0].where, Catch::Contains("anti-parallel"));
+  // A step closing exactly onto immobilization has zero margin.
+  const auto crit = certify::explain_plan(parse(plan_text(kTriangle, R"({"disc": 0, "to": [2, "-0.5"]}, {"disc": 0, "to": [2, 0]})")));
+  bool zero_step = false;
+  for (const auto& d : crit) zero_step |= d.kind == "zero-margin-step" && d.step == 1;
+  CHECK(zero_step);
+  // Mirror symmetry: the events of the two mirrored pairs coincide exactly.
+  const std::string iso = R"("polygon": [[0, 0], [4, 0], [2, 3]], "disc_radius": 0, "object_pose": [0, 0, 0],
+    "discs": [[2, 0], [3, "1.5"], [1, "1.5"]], "contact_edges": [0, 1, 2])";
+  const auto sym = certify::explain_plan(parse(plan_text(iso, R"({"disc": 0, "to": [2, -2]})")));
+  CHECK(kinds(sym).count("coincident-events") == 1);
+  // A generic loose configuration has none.
+  const std::string loose = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": "0.1", "object_pose": [0,0,0],
+    "discs": [["2.01","-0.2"],["2.6","1.6"],["0.4","1.5"]], "contact_edges": [0,1,2])";
+  CHECK(certify::explain_scene(parse(plan_text(loose, "")).scene).empty());
 }

@@ -29,5 +29,7 @@ ok '[[ "$out" == *"\"max_ics\": \"1.09807621135331594029116951225\""* ]]'
 ok '[ -s "$tmp/p.json" ]'
 ok '"$ics" plan "$data/paper-triangle-grasp-r0.05.json" --goal 0.5,0.2,0.3 -o "$tmp/p.json" --force > /dev/null'
 ok '"$ics" grasp "$data/pentagon-loose.json" --top 3 --json > /dev/null'
+out=$("$ics" explain "$data/isosceles-symmetric-plan.json" --json)
+ok '[[ "$out" == *"coincident-events"* && *"exactly-immobilizing"* ]]'
 echo "cli commands: $((n - fail)) passed, $fail failed"
 [ "$fail" -eq 0 ]

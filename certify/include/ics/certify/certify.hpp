@@ -68,6 +68,19 @@ struct ExactMaxIcs {
 };
 ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits);
 
+/// One exactly decided degeneracy of an input: what it is, where, and what it means.
+struct Degeneracy {
+  std::string kind;     ///< "parallel-edges", "exactly-immobilizing", "contact-at-edge-end",
+                        ///< "zero-margin", "empty-slice", "coincident-events", "tangent-critical-curve",
+                        ///< "zero-margin-step"
+  std::string where;
+  std::string meaning;
+  int step = -1;        ///< the plan step, or -1 for the scene
+};
+/// Every degeneracy of a scene (the discs as given) or of a plan (its start and each caged step).
+std::vector<Degeneracy> explain_scene(const io::SceneSpec& scene);
+std::vector<Degeneracy> explain_plan(const io::PlanSpec& plan);
+
 /// Exact MaxICS of disc k along the direction from its position to `towards`.
 ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits);
 

@@ -1,0 +1,408 @@
+// `ics bench`: floating point against exact arithmetic (speed, agreement on random and
+// near-degenerate families) and the analytic cage against OMPL's escape search, in one process.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "commands.hpp"
+#include "ics/certify/certify.hpp"
+#include "ics/io/error.hpp"
+#include "ics/kernel/max_ics.hpp"
+#include "ics/planner/manipulation.hpp"
+#include "ompl_peer.hpp"
+#include "svg.hpp"
+
+namespace ics::apps {
+namespace k = ics::kernel;
+namespace ce = ics::certify;
+using json = nlohmann::ordered_json;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+std::string txt(double v) { return io::format_double(v); }
+io::Number num(double v) { return {txt(v), v}; }
+
+/// A benchmark instance: a scene written with 17-digit decimals (its exact values are those
+/// decimals) and one release step of disc k along unit direction dir.
+struct Instance {
+  k::Scene scene;  ///< the doubles of the written decimals
+  int k = 0;
+  k::Vec2 dir;
+};
+
+io::SceneSpec spec_of(const k::Scene& s) { return io::from_kernel(s); }
+
+/// Random convex n-gon, an immobilizing grasp (feet of the perpendiculars from an interior
+/// point), loosened by 1e-9 of the diameter so that the written decimals are exactly caged.
+bool random_instance(std::mt19937& rng, int n, Instance& out) {
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<double> ang(n);
+  for (auto& a : ang) a = 2 * kPi * U(rng);
+  std::sort(ang.begin(), ang.end());
+  for (int i = 0; i < n; ++i) {
+    const double gap = (i + 1 < n ? ang[i + 1] : ang[0] + 2 * kPi) - ang[i];
+    if (gap < 0.6 / n || gap > 0.9 * kPi) return false;
+  }
+  const double sx = 0.6 + U(rng), sy = 0.6 + U(rng);
+  k::Scene s;
+  for (double a : ang) s.polygon.emplace_back(sx * std::cos(a), sy * std::sin(a));
+  if (k::validate_polygon(s.polygon)) return false;
+  s.disc_radius = U(rng) < 0.5 ? 0.0 : 0.03;
+  s.object_pose = {0, 0, 0};
+  std::array<int, 3> e{static_cast<int>(rng() % n), static_cast<int>(rng() % n), static_cast<int>(rng() % n)};
+  if (e[0] == e[1] || e[1] == e[2] || e[0] == e[2]) return false;
+  const k::Vec2 x(0.3 * (U(rng) - 0.5), 0.3 * (U(rng) - 0.5));
+  s.contact_edges = e;
+  for (int i = 0; i < 3; ++i) {
+    const k::Vec2 a = s.polygon[e[i]], b = s.polygon[(e[i] + 1) % n];
+    const double t = (x - a).dot(b - a) / (b - a).squaredNorm();
+    if (t < 0.05 || t > 0.95) return false;
+    s.discs[i] = a + t * (b - a) - (s.disc_radius + 1e-9 * 2) * k::inward_normal(s.polygon, e[i]);
+  }
+  if (!k::make_cage_frame(s)) return false;
+  out.scene = io::to_kernel(spec_of(s));  // exactly the decimals that will be written
+  out.k = static_cast<int>(rng() % 3);
+  const k::Vec2 outward = -k::inward_normal(s.polygon, e[out.k]);
+  out.dir = k::rotate(1.2 * (U(rng) - 0.5), outward);
+  return k::max_ics(out.scene, out.k, out.dir).status == k::MaxIcsStatus::Ok;
+}
+
+/// The one-step plan moving disc k of the instance to `to` (exact decimal text).
+io::PlanSpec one_step(const Instance& in, const io::Point& to) {
+  io::PlanSpec p;
+  p.scene = spec_of(in.scene);
+  io::StepSpec st;
+  st.disc = in.k;
+  st.to = to;
+  p.steps.push_back(st);
+  return p;
+}
+
+io::Point point_of(const k::Vec2& v) { return {num(v.x()), num(v.y())}; }
+
+/// Floating-point verdict of one step with the given tolerance (absolute, a length).
+bool fp_safe(const io::PlanSpec& p, double tol_rel) {
+  const k::Scene s = io::to_kernel(p.scene);
+  const auto frame = k::make_cage_frame(s);
+  if (!frame) return false;
+  const double tol = tol_rel * k::diameter(s.polygon);
+  if (!k::check_enclosure(k::cage_family(*frame, s.discs), 0.0, tol).caged()) return false;
+  const int d = p.steps[0].disc;
+  const k::Vec2 to(p.steps[0].to[0].value, p.steps[0].to[1].value);
+  const double len = (to - s.discs[d]).norm();
+  if (len == 0) return true;
+  const k::MaxIcsResult r = k::max_ics(*frame, s.discs, s.object_pose.theta, d, (to - s.discs[d]) / len, tol);
+  return r.status == k::MaxIcsStatus::Ok && r.max_ics >= len;
+}
+
+bool exact_safe(const io::PlanSpec& p) {
+  try {
+    return ce::certify_plan(p).verdict != ce::Verdict::Refuted;
+  } catch (const io::InputError&) {
+    return false;  // not caged at the start: not safe
+  }
+}
+
+struct Tally {
+  int n = 0, differs_tol = 0, differs_zero = 0, false_safe = 0, exact_wrong = 0;
+  void add(bool exact, bool fp_tol, bool fp_zero) {
+    ++n;
+    differs_tol += fp_tol != exact;
+    differs_zero += fp_zero != exact;
+    false_safe += (fp_tol && !exact) || (fp_zero && !exact);
+  }
+  json to_json() const {
+    return {{"instances", n}, {"fp_disagreements_with_tolerance", differs_tol}, {"fp_disagreements_zero_tolerance", differs_zero},
+            {"fp_false_safe", false_safe}, {"exact_wrong_by_construction", exact_wrong}};
+  }
+};
+
+/// A transformed copy of an instance: the world shifted by `shift`, everything scaled by `scale`.
+Instance transformed(const Instance& in, double scale, double shift) {
+  Instance t = in;
+  for (auto& v : t.scene.polygon) v *= scale;
+  for (auto& q : t.scene.discs) q = q * scale + k::Vec2(shift, shift);
+  t.scene.disc_radius *= scale;
+  t.scene.object_pose.x = in.scene.object_pose.x * scale + shift;
+  t.scene.object_pose.y = in.scene.object_pose.y * scale + shift;
+  t.scene = io::to_kernel(spec_of(t.scene));
+  return t;
+}
+
+/// Family (a) at 10^-k: the step ends at MaxICS (1 + sign 10^-k); exactly, + is refuted, - is safe.
+void family_a(const Instance& in, int kexp, Tally& tally) {
+  const io::SceneSpec spec = spec_of(in.scene);
+  const io::Point from = (*spec.discs)[in.k];
+  const k::Vec2 far = in.scene.discs[in.k] + in.dir.normalized();
+  const io::Point towards = point_of(far);
+  const ce::ExactMaxIcs m = ce::exact_max_ics_towards(spec, in.k, towards, 45);
+  for (int sign : {1, -1}) {
+    const std::string factor = std::string(sign > 0 ? "1" : "0.") + (sign > 0 ? "." : "") +
+                               (sign > 0 ? std::string(kexp - 1, '0') + "1" : std::string(kexp, '9'));
+    // 1 + 10^-k as "1.00..01", 1 - 10^-k as "0.99..9".
+    const auto to = ce::point_at_distance(from, towards, m.value, factor, "0", 45);
+    const io::PlanSpec p = one_step(in, {io::parse_number(to[0], "x"), io::parse_number(to[1], "y")});
+    const bool exact = exact_safe(p);
+    tally.add(exact, fp_safe(p, k::kDefaultOverlapTolerance), fp_safe(p, 0.0));
+    if (exact != (sign < 0)) ++tally.exact_wrong;
+  }
+}
+
+std::string plot_svg(const std::string& title, const std::string& xlabel, const std::string& ylabel,
+                     const std::map<std::string, std::vector<std::pair<double, double>>>& series, bool logy) {
+  double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+  for (const auto& [name, pts] : series)
+    for (const auto& [x, y] : pts) {
+      const double yy = logy ? std::log10(std::max(y, 1e-9)) : y;
+      x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, yy), y1 = std::max(y1, yy);
+    }
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  const double pad = 0.08 * (y1 - y0);
+  Svg svg(760, 460, x0, x1, y0 - pad, y1 + pad, 70);
+  const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"};
+  int c = 0;
+  for (const auto& [name, pts] : series) {
+    std::vector<std::pair<double, double>> p;
+    for (const auto& [x, y] : pts) p.emplace_back(x, logy ? std::log10(std::max(y, 1e-9)) : y);
+    const std::string col = colours[c % 7];
+    svg.polyline(p, "stroke:" + col + ";stroke-width:2");
+    for (const auto& q : p) svg.dot(q.first, q.second, 3, "fill:" + col);
+    svg.text_px(90 + 150 * (c % 4), 30 + 14 * (c / 4), name, "font-size:12px;fill:" + col);
+    ++c;
+  }
+  svg.axes(xlabel, logy ? "log10 " + ylabel : ylabel, std::max(1.0, std::round((x1 - x0) / 8)),
+           std::max(1e-3, std::pow(10.0, std::floor(std::log10((y1 - y0) / 2)))));
+  svg.text_px(80, 16, title, "font-size:14px");
+  return svg.str();
+}
+
+int run_bench(bool quick, bool as_json, const std::string& out_dir) {
+  const auto t_start = Clock::now();
+  std::mt19937 rng(20261212);
+  std::vector<Instance> pool;
+  while (pool.size() < (quick ? 60u : 300u)) {
+    Instance in;
+    if (random_instance(rng, 3 + static_cast<int>(pool.size() % 10), in)) pool.push_back(in);
+  }
+  json j;
+  // 1. Speed.
+  std::vector<double> fp_ns, exact_ms, fp_step_us, exact_step_ms;
+  for (size_t i = 0; i < pool.size(); ++i) {
+    const Instance& in = pool[i];
+    auto t = Clock::now();
+    const int reps = 200;
+    double sink = 0;
+    for (int r = 0; r < reps; ++r) sink += k::max_ics(in.scene, in.k, in.dir).max_ics;
+    fp_ns.push_back(1e9 * since(t) / reps);
+    const double m = sink / reps;
+    const io::PlanSpec p = one_step(in, point_of(in.scene.discs[in.k] + 0.5 * m * in.dir.normalized()));
+    t = Clock::now();
+    for (int r = 0; r < reps; ++r) sink += fp_safe(p, 1e-9);
+    fp_step_us.push_back(1e6 * since(t) / reps);
+    if (i < (quick ? 20u : 60u)) {
+      t = Clock::now();
+      (void)ce::certify_plan(p);
+      exact_step_ms.push_back(1e3 * since(t));
+      t = Clock::now();
+      (void)ce::exact_max_ics_towards(spec_of(in.scene), in.k, point_of(in.scene.discs[in.k] + in.dir.normalized()), 30);
+      exact_ms.push_back(1e3 * since(t));
+    }
+  }
+  j["fp_maxics_ns_median"] = median(fp_ns);
+  j["exact_maxics_ms_median"] = median(exact_ms);
+  j["fp_step_us_median"] = median(fp_step_us);
+  j["exact_step_ms_median"] = median(exact_step_ms);
+  j["exact_over_fp_ratio"] = median(exact_step_ms) * 1e3 / median(fp_step_us);
+  // Growth with the polygon's size and with the number of plan steps.
+  json growth = json::array();
+  std::map<std::string, std::vector<std::pair<double, double>>> size_series;
+  for (int n : {3, 4, 8, 16, 32, 64}) {
+    std::vector<double> f, e;
+    for (int c = 0; c < (quick ? 3 : 8);) {
+      Instance in;
+      if (!random_instance(rng, n, in)) continue;
+      ++c;
+      auto t = Clock::now();
+      for (int r = 0; r < 100; ++r) (void)k::max_ics(in.scene, in.k, in.dir);
+      f.push_back(1e9 * since(t) / 100);
+      const double m = k::max_ics(in.scene, in.k, in.dir).max_ics;
+      t = Clock::now();
+      (void)ce::certify_plan(one_step(in, point_of(in.scene.discs[in.k] + 0.5 * m * in.dir.normalized())));
+      e.push_back(1e3 * since(t));
+    }
+    growth.push_back({{"vertices", n}, {"fp_maxics_ns", median(f)}, {"exact_step_ms", median(e)}});
+    size_series["fp MaxICS (us)"].push_back({double(n), median(f) / 1e3});
+    size_series["exact step (ms)"].push_back({double(n), median(e)});
+  }
+  j["growth_with_vertices"] = growth;
+  json steps_growth = json::array();
+  {
+    const planner::PlanResult pr = planner::plan_manipulation(planner::paper_demo_scene(0.05), planner::paper_demo_goal(), {});
+    const io::PlanSpec full = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
+    for (size_t n : {5u, 10u, 20u, 37u}) {
+      io::PlanSpec p = full;
+      p.steps.resize(std::min(n, p.steps.size()));
+      auto t = Clock::now();
+      (void)ce::certify_plan(p);
+      const double exact = 1e3 * since(t);
+      t = Clock::now();
+      (void)fp_plan_verdict(p);
+      steps_growth.push_back({{"steps", p.steps.size()}, {"exact_ms", exact}, {"fp_ms", 1e3 * since(t)}});
+    }
+  }
+  j["growth_with_steps"] = steps_growth;
+  // 2. Agreement on random instances: steps ending within +-2% of the floating-point MaxICS.
+  Tally random_tally;
+  const int random_n = quick ? 400 : 10000;
+  std::uniform_real_distribution<double> E(-0.02, 0.02);
+  for (int i = 0; i < random_n; ++i) {
+    const Instance& in = pool[i % pool.size()];
+    const double m = k::max_ics(in.scene, in.k, in.dir).max_ics;
+    const io::PlanSpec p = one_step(in, point_of(in.scene.discs[in.k] + m * (1 + E(rng)) * in.dir.normalized()));
+    random_tally.add(exact_safe(p), fp_safe(p, k::kDefaultOverlapTolerance), fp_safe(p, 0.0));
+  }
+  j["instances"] = random_tally.n;
+  j["random"] = random_tally.to_json();
+  // Near-degenerate families, for k = 3 .. 20.
+  json families = json::object();
+  std::map<std::string, std::vector<std::pair<double, double>>> rate_series;
+  const int per_k = quick ? 2 : 8;
+  auto run_family = [&](const std::string& name, const std::function<Instance(const Instance&, int)>& make) {
+    json rows = json::array();
+    for (int kexp = 3; kexp <= 20; kexp += quick ? 3 : 1) {
+      Tally t;
+      for (int c = 0; c < per_k; ++c) {
+        try {
+          family_a(make(pool[(c * 7 + kexp) % pool.size()], kexp), kexp, t);
+        } catch (const io::InputError&) {
+        }
+      }
+      json row = t.to_json();
+      row["k"] = kexp;
+      rows.push_back(row);
+      rate_series[name].push_back({double(kexp), t.n ? double(t.differs_tol) / t.n : 0.0});
+    }
+    families[name] = rows;
+  };
+  run_family("a: MaxICS x (1 +- 10^-k)", [](const Instance& in, int) { return in; });
+  run_family("e: shifted by 1e6", [](const Instance& in, int) { return transformed(in, 1.0, 1e6); });
+  run_family("e: scaled by 1e-6", [](const Instance& in, int) { return transformed(in, 1e-6, 0.0); });
+  j["families"] = families;
+  j["families_not_built"] = {"b: contacts at 10^-k from an edge end", "c: edges within 10^-k of parallel",
+                             "d: critical curve nearly tangent to the contact curve"};
+  int disagreements = random_tally.differs_tol, false_safe = random_tally.false_safe;
+  for (const auto& [name, rows] : families.items())
+    for (const auto& r : rows) {
+      disagreements += r["fp_disagreements_with_tolerance"].get<int>();
+      false_safe += r["fp_false_safe"].get<int>();
+    }
+  j["fp_disagreements"] = disagreements;
+  j["fp_false_safe"] = false_safe;
+  // 3. Peer: OMPL escape search on the paper's grasp (r = 0.02) opened along each disc's normal.
+  ompl_seed(7);
+  std::vector<double> decide_ms, rel_err, estimate_s;
+  const double limit = quick ? 0.1 : 0.5;
+  for (int d = 0; d < (quick ? 1 : 3); ++d) {
+    k::Scene base = k::paper_triangle_scene(0.02);
+    // Loosened by 1e-9 so that the written decimals are exactly caged (not overlapping by 1e-17).
+    for (int i = 0; i < 3; ++i) base.discs[i] -= 1e-9 * k::inward_normal(base.polygon, i);
+    base = io::to_kernel(io::from_kernel(base));
+    const k::Vec2 out = -k::inward_normal(base.polygon, d);
+    const io::SceneSpec spec = io::from_kernel(base);
+    const double exact = std::stod(ce::exact_max_ics(spec, d, num(out.x()), num(out.y()), 20).value);
+    auto opened = [&](double delta) {
+      k::Scene s = base;
+      s.discs[d] += delta * out;
+      return s;
+    };
+    for (double f : {0.7, 1.3}) decide_ms.push_back(1e3 * ompl_escape(opened(f * exact), limit).seconds);
+    const auto t = Clock::now();
+    double lo = 0.0, hi = 2.0 * exact;
+    for (int it = 0; it < (quick ? 5 : 8); ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (ompl_escape(opened(mid), limit).escaped ? hi : lo) = mid;
+    }
+    estimate_s.push_back(since(t));
+    rel_err.push_back(std::abs(0.5 * (lo + hi) - exact) / exact);
+  }
+  j["peer"] = {{"ompl_decide_ms_median", median(decide_ms)},
+               {"ompl_maxics_rel_error_median", median(rel_err)},
+               {"ompl_maxics_seconds_median", median(estimate_s)},
+               {"time_limit_s", limit},
+               {"planner", "RRTConnect in SE(2), OMPL 1.5"},
+               {"decide_over_fp_maxics_ratio", median(decide_ms) * 1e6 / median(fp_ns)}};
+  j["seconds"] = since(t_start);
+  j["quick"] = quick;
+  if (!out_dir.empty()) {
+    make_dir(out_dir);
+    write_text(out_dir + "/time-vs-vertices.svg",
+               plot_svg("Time against polygon size", "vertices", "time", size_series, true));
+    write_text(out_dir + "/disagreement-vs-k.svg",
+               plot_svg("Floating point (tolerance 1e-9) disagreeing with exact, per family", "k", "rate", rate_series, false));
+    std::ostringstream md;
+    md << "# ics bench results\n\n" << (quick ? "Quick run" : "Full run") << ", " << j["seconds"].get<double>()
+       << " s.\n\n| quantity | median |\n|---|---|\n"
+       << "| floating-point MaxICS | " << j["fp_maxics_ns_median"].get<double>() << " ns |\n"
+       << "| exact MaxICS, 30 digits | " << j["exact_maxics_ms_median"].get<double>() << " ms |\n"
+       << "| floating-point step check | " << j["fp_step_us_median"].get<double>() << " us |\n"
+       << "| exact step certification | " << j["exact_step_ms_median"].get<double>() << " ms |\n"
+       << "| exact / fp (step) | " << j["exact_over_fp_ratio"].get<double>() << " |\n"
+       << "| OMPL decide one configuration | " << j["peer"]["ompl_decide_ms_median"].get<double>() << " ms |\n"
+       << "| OMPL MaxICS by bisection: relative error | " << j["peer"]["ompl_maxics_rel_error_median"].get<double>() << " |\n\n"
+       << "Random steps within 2% of MaxICS: " << random_tally.n << " instances, " << random_tally.differs_tol
+       << " disagreements (tolerance 1e-9), " << random_tally.differs_zero << " (zero tolerance), "
+       << random_tally.false_safe << " called safe by floating point but refuted exactly.\n\n"
+       << "| family | k | instances | fp differs (tol) | fp differs (0) | fp false safe | exact wrong |\n|---|---|---|---|---|---|---|\n";
+    for (const auto& [name, rows] : families.items())
+      for (const auto& r : rows)
+        md << "| " << name << " | " << r["k"] << " | " << r["instances"] << " | " << r["fp_disagreements_with_tolerance"]
+           << " | " << r["fp_disagreements_zero_tolerance"] << " | " << r["fp_false_safe"] << " | "
+           << r["exact_wrong_by_construction"] << " |\n";
+    md << "\n![time](time-vs-vertices.svg)\n\n![disagreement](disagreement-vs-k.svg)\n";
+    write_text(out_dir + "/benchmarks.md", md.str());
+    write_text(out_dir + "/bench.json", j.dump(2) + "\n");
+  }
+  if (as_json) {
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("fp MaxICS %.0f ns, exact MaxICS %.2f ms, fp step %.2f us, exact step %.2f ms (ratio %.0f)\n",
+                j["fp_maxics_ns_median"].get<double>(), j["exact_maxics_ms_median"].get<double>(),
+                j["fp_step_us_median"].get<double>(), j["exact_step_ms_median"].get<double>(),
+                j["exact_over_fp_ratio"].get<double>());
+    std::printf("agreement: %d random instances; %d fp disagreements in all, %d fp false safe\n", random_tally.n,
+                disagreements, false_safe);
+    std::printf("peer (OMPL RRTConnect): decide %.1f ms, MaxICS relative error %.3g\n",
+                j["peer"]["ompl_decide_ms_median"].get<double>(), j["peer"]["ompl_maxics_rel_error_median"].get<double>());
+  }
+  return 0;
+}
+}  // namespace
+
+void add_bench_command(CLI::App& app, std::function<int()>& action) {
+  struct Opts {
+    bool quick = false, json = false;
+    std::string out;
+  };
+  auto o = std::make_shared<Opts>();
+  auto* b = app.add_subcommand("bench", "floating point against exact, and the analytic cage against OMPL escape search");
+  b->add_flag("--quick", o->quick, "a shorter run (under a minute)");
+  b->add_flag("--json", o->json, "print one JSON object");
+  b->add_option("--out", o->out, "write benchmarks.md, bench.json and SVG plots into this folder");
+  b->callback([o, &action] { action = [o] { return run_bench(o->quick, o->json, o->out); }; });
+}
+
+}  // namespace ics::apps
