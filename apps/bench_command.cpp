@@ -7,6 +7,7 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -33,6 +34,29 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 std::string txt(double v) { return io::format_double(v); }
+
+/// base + coeff * 10^-e written exactly as a decimal (base: a short decimal; |coeff| < 100).
+std::string exact_sum(const std::string& base, int coeff, int e) {
+  // Work in units of 10^-(e + 2): base has at most 2 decimals, coeff at most 2 digits.
+  const size_t dot = base.find('.');
+  const std::string ip = base.substr(0, dot), fp = dot == std::string::npos ? "" : base.substr(dot + 1);
+  const int total = e + 2;
+  std::string units = ip + fp + std::string(total - fp.size(), '0');  // base * 10^total
+  // Add coeff * 100 (coeff * 10^-e = coeff * 100 units) with decimal string arithmetic.
+  long long add = static_cast<long long>(coeff) * 100;
+  std::string digits = units;
+  bool neg_result = false;
+  // Use __int128 when it fits, else fall back to long strings (e <= 30 keeps within 128 bits).
+  __int128 v = 0;
+  for (char ch : digits) v = v * 10 + (ch - '0');
+  v += add;
+  if (v < 0) neg_result = true, v = -v;
+  std::string out;
+  while (v > 0) out.insert(out.begin(), static_cast<char>('0' + static_cast<int>(v % 10))), v /= 10;
+  while (static_cast<int>(out.size()) <= total) out.insert(out.begin(), '0');
+  out.insert(out.end() - total, '.');
+  return (neg_result ? "-" : "") + out;
+}
 io::Number num(double v) { return {txt(v), v}; }
 
 /// A benchmark instance: a scene written with 17-digit decimals (its exact values are those
@@ -41,9 +65,11 @@ struct Instance {
   k::Scene scene;  ///< the doubles of the written decimals
   int k = 0;
   k::Vec2 dir;
+  std::optional<io::SceneSpec> exact;  ///< the exact texts, when they are not 17-digit doubles
 };
 
 io::SceneSpec spec_of(const k::Scene& s) { return io::from_kernel(s); }
+io::SceneSpec spec_of(const Instance& in) { return in.exact ? *in.exact : io::from_kernel(in.scene); }
 
 /// Random convex n-gon, an immobilizing grasp (feet of the perpendiculars from an interior
 /// point), loosened by 1e-9 of the diameter so that the written decimals are exactly caged.
@@ -83,7 +109,7 @@ bool random_instance(std::mt19937& rng, int n, Instance& out) {
 /// The one-step plan moving disc k of the instance to `to` (exact decimal text).
 io::PlanSpec one_step(const Instance& in, const io::Point& to) {
   io::PlanSpec p;
-  p.scene = spec_of(in.scene);
+  p.scene = spec_of(in);
   io::StepSpec st;
   st.disc = in.k;
   st.to = to;
@@ -130,9 +156,47 @@ struct Tally {
   }
 };
 
+/// A scene from exact decimal texts (polygon, discs) with r = 0 and the object at the origin.
+Instance exact_instance(const std::vector<std::array<std::string, 2>>& poly, const std::array<std::array<std::string, 2>, 3>& discs,
+                        int k) {
+  io::SceneSpec spec;
+  for (const auto& v : poly) spec.polygon.push_back({io::parse_number(v[0], "x"), io::parse_number(v[1], "y")});
+  std::array<io::Point, 3> d;
+  for (int i = 0; i < 3; ++i) d[i] = {io::parse_number(discs[i][0], "x"), io::parse_number(discs[i][1], "y")};
+  spec.discs = d;
+  spec.contact_edges = {0, 1, 2};
+  Instance in;
+  in.scene = io::to_kernel(spec);
+  in.exact = spec;
+  in.k = k;
+  in.dir = -k::inward_normal(in.scene.polygon, k);
+  return in;
+}
+std::string pow10_text(int e) { return "1e-" + std::to_string(e); }
+
+/// Family (b): the rational triangle (0,0), (4,0), (1,3) immobilized through (4 - 4 10^-k, 1/2):
+/// the contact on edge 0 lies 4 10^-k from its end; disc 1 releases.
+Instance contact_near_end(int kexp) {
+  // Feet of the perpendiculars, exactly: (4 - 4e-k, 0), (3.75 - 2e-k, 0.25 + 2e-k), (0.55 - 4e-(k+1), 1.65 - 12e-(k+1)).
+  return exact_instance({{"0", "0"}, {"4", "0"}, {"1", "3"}},
+                        {{{exact_sum("4", -4, kexp), "0"},
+                          {exact_sum("3.75", -2, kexp), exact_sum("0.25", 2, kexp)},
+                          {exact_sum("0.55", -4, kexp + 1), exact_sum("1.65", -12, kexp + 1)}}},
+                        1);
+}
+
+/// Family (c): the quadrilateral (0,0), (4,0), (4,1), (0, 1 - 8 10^-k): edges 0 and 2 are within
+/// 2 10^-k rad of anti-parallel; immobilized through (2 + 10^-k, 1/2 - 4 10^-k); disc 1 releases.
+Instance near_parallel(int kexp) {
+  return exact_instance({{"0", "0"}, {"4", "0"}, {"4", "1"}, {"0", exact_sum("1", -8, kexp)}},
+                        {{{exact_sum("2", 1, kexp), "0"}, {"4", exact_sum("0.5", -4, kexp)}, {"2", exact_sum("1", -4, kexp)}}},
+                        1);
+}
+
 /// A transformed copy of an instance: the world shifted by `shift`, everything scaled by `scale`.
 Instance transformed(const Instance& in, double scale, double shift) {
   Instance t = in;
+  t.exact.reset();
   for (auto& v : t.scene.polygon) v *= scale;
   for (auto& q : t.scene.discs) q = q * scale + k::Vec2(shift, shift);
   t.scene.disc_radius *= scale;
@@ -144,7 +208,8 @@ Instance transformed(const Instance& in, double scale, double shift) {
 
 /// Family (a) at 10^-k: the step ends at MaxICS (1 + sign 10^-k); exactly, + is refuted, - is safe.
 void family_a(const Instance& in, int kexp, Tally& tally) {
-  const io::SceneSpec spec = spec_of(in.scene);
+  // (the step's factor is 1 +- 10^-kexp)
+  const io::SceneSpec spec = spec_of(in);
   const io::Point from = (*spec.discs)[in.k];
   const k::Vec2 far = in.scene.discs[in.k] + in.dir.normalized();
   const io::Point towards = point_of(far);
@@ -218,7 +283,7 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
       (void)ce::certify_plan(p);
       exact_step_ms.push_back(1e3 * since(t));
       t = Clock::now();
-      (void)ce::exact_max_ics_towards(spec_of(in.scene), in.k, point_of(in.scene.discs[in.k] + in.dir.normalized()), 30);
+      (void)ce::exact_max_ics_towards(spec_of(in), in.k, point_of(in.scene.discs[in.k] + in.dir.normalized()), 30);
       exact_ms.push_back(1e3 * since(t));
     }
   }
@@ -281,29 +346,38 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   json families = json::object();
   std::map<std::string, std::vector<std::pair<double, double>>> rate_series;
   const int per_k = quick ? 2 : 8;
-  auto run_family = [&](const std::string& name, const std::function<Instance(const Instance&, int)>& make) {
+  // step_exp > 0: the step ends at MaxICS (1 +- 10^-step_exp) whatever k is (the geometry
+  // carries the degeneracy); 0: at MaxICS (1 +- 10^-k).
+  auto run_family = [&](const std::string& name, const std::function<Instance(const Instance&, int)>& make,
+                        int step_exp, int copies) {
     json rows = json::array();
     for (int kexp = 3; kexp <= 20; kexp += quick ? 3 : 1) {
       Tally t;
-      for (int c = 0; c < per_k; ++c) {
+      int skipped = 0;
+      std::string why;
+      for (int c = 0; c < copies; ++c) {
         try {
-          family_a(make(pool[(c * 7 + kexp) % pool.size()], kexp), kexp, t);
-        } catch (const io::InputError&) {
+          family_a(make(pool[(c * 7 + kexp) % pool.size()], kexp), step_exp > 0 ? step_exp : kexp, t);
+        } catch (const io::InputError& e) {
+          ++skipped;  // the exact MaxICS is undefined there (reported, not hidden)
+          why = e.what();
         }
       }
       json row = t.to_json();
+      if (skipped) row["skipped"] = skipped, row["skip_reason"] = why;
       row["k"] = kexp;
       rows.push_back(row);
       rate_series[name].push_back({double(kexp), t.n ? double(t.differs_tol) / t.n : 0.0});
     }
     families[name] = rows;
   };
-  run_family("a: MaxICS x (1 +- 10^-k)", [](const Instance& in, int) { return in; });
-  run_family("e: shifted by 1e6", [](const Instance& in, int) { return transformed(in, 1.0, 1e6); });
-  run_family("e: scaled by 1e-6", [](const Instance& in, int) { return transformed(in, 1e-6, 0.0); });
+  run_family("a: MaxICS x (1 +- 10^-k)", [](const Instance& in, int) { return in; }, 0, per_k);
+  run_family("b: contact 4 10^-k from an edge end", [](const Instance&, int kexp) { return contact_near_end(kexp); }, 3, 1);
+  run_family("c: edges 2 10^-k from anti-parallel", [](const Instance&, int kexp) { return near_parallel(kexp); }, 3, 1);
+  run_family("e: shifted by 1e6", [](const Instance& in, int) { return transformed(in, 1.0, 1e6); }, 0, per_k);
+  run_family("e: scaled by 1e-6", [](const Instance& in, int) { return transformed(in, 1e-6, 0.0); }, 0, per_k);
   j["families"] = families;
-  j["families_not_built"] = {"b: contacts at 10^-k from an edge end", "c: edges within 10^-k of parallel",
-                             "d: critical curve nearly tangent to the contact curve"};
+  j["families_not_built"] = {"d: critical curve nearly tangent to the contact curve"};
   int disagreements = random_tally.differs_tol, false_safe = random_tally.false_safe;
   for (const auto& [name, rows] : families.items())
     for (const auto& r : rows) {
