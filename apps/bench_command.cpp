@@ -246,7 +246,8 @@ std::string plot_svg(const std::string& title, const std::string& xlabel, const 
     const std::string col = colours[c % 7];
     svg.polyline(p, "stroke:" + col + ";stroke-width:2");
     for (const auto& q : p) svg.dot(q.first, q.second, 3, "fill:" + col);
-    svg.text_px(90 + 150 * (c % 4), 30 + 14 * (c / 4), name, "font-size:12px;fill:" + col);
+    svg.raw("<rect x=\"76\" y=\"" + std::to_string(78 + 15 * c) + "\" width=\"300\" height=\"15\" style=\"fill:white;opacity:0.8\"/>\n");
+    svg.text_px(80, 90 + 15 * c, name, "font-size:12px;fill:" + col);
     ++c;
   }
   svg.axes(xlabel, logy ? "log10 " + ylabel : ylabel, std::max(1.0, std::round((x1 - x0) / 8)),
