@@ -42,13 +42,11 @@ std::string exact_sum(const std::string& base, int coeff, int e) {
   const std::string ip = base.substr(0, dot), fp = dot == std::string::npos ? "" : base.substr(dot + 1);
   const int total = e + 2;
   std::string units = ip + fp + std::string(total - fp.size(), '0');  // base * 10^total
-  // Add coeff * 100 (coeff * 10^-e = coeff * 100 units) with decimal string arithmetic.
-  long long add = static_cast<long long>(coeff) * 100;
-  std::string digits = units;
+  // Add coeff * 100 units (coeff * 10^-e); the families use e <= 21, well inside 128 bits.
+  const long long add = static_cast<long long>(coeff) * 100;
   bool neg_result = false;
-  // Use __int128 when it fits, else fall back to long strings (e <= 30 keeps within 128 bits).
   __int128 v = 0;
-  for (char ch : digits) v = v * 10 + (ch - '0');
+  for (char ch : units) v = v * 10 + (ch - '0');
   v += add;
   if (v < 0) neg_result = true, v = -v;
   std::string out;
