@@ -156,13 +156,13 @@ struct Tally {
 
 /// A scene from exact decimal texts (polygon, discs) with r = 0 and the object at the origin.
 Instance exact_instance(const std::vector<std::array<std::string, 2>>& poly, const std::array<std::array<std::string, 2>, 3>& discs,
-                        int k) {
+                        int k, std::array<int, 3> edges = {0, 1, 2}) {
   io::SceneSpec spec;
   for (const auto& v : poly) spec.polygon.push_back({io::parse_number(v[0], "x"), io::parse_number(v[1], "y")});
   std::array<io::Point, 3> d;
   for (int i = 0; i < 3; ++i) d[i] = {io::parse_number(discs[i][0], "x"), io::parse_number(discs[i][1], "y")};
   spec.discs = d;
-  spec.contact_edges = {0, 1, 2};
+  spec.contact_edges = edges;
   Instance in;
   in.scene = io::to_kernel(spec);
   in.exact = spec;
@@ -189,6 +189,16 @@ Instance near_parallel(int kexp) {
   return exact_instance({{"0", "0"}, {"4", "0"}, {"4", "1"}, {"0", exact_sum("1", -8, kexp)}},
                         {{{exact_sum("2", 1, kexp), "0"}, {"4", exact_sum("0.5", -4, kexp)}, {"2", exact_sum("1", -4, kexp)}}},
                         1);
+}
+
+/// Family (d): a critical curve nearly tangent to the contact curve. In the pentagon (0,0), (4,0),
+/// V, (0.5,2), (0,2) with V = (2 - 4 10^-k, 1.5 + 3 10^-k) the contact normals meet at (2, 1.5),
+/// which is disc 1's own contact on edge 1: there the crossings on edge 1 are stationary in
+/// theta, so the critical curves of edge 1's end V touch the contact curve at its minimum, and
+/// the contact is 5 10^-k from V. Disc 0 releases downwards.
+Instance near_tangent(int kexp) {
+  return exact_instance({{"0", "0"}, {"4", "0"}, {exact_sum("2", -4, kexp), exact_sum("1.5", 3, kexp)}, {"0.5", "2"}, {"0", "2"}},
+                        {{{"2", "0"}, {"2", "1.5"}, {"0", "1.5"}}}, 0, {0, 1, 4});
 }
 
 /// A transformed copy of an instance: the world shifted by `shift`, everything scaled by `scale`.
@@ -373,10 +383,11 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   run_family("a: MaxICS x (1 +- 10^-k)", [](const Instance& in, int) { return in; }, 0, per_k);
   run_family("b: contact 4 10^-k from an edge end", [](const Instance&, int kexp) { return contact_near_end(kexp); }, 3, 1);
   run_family("c: edges 2 10^-k from anti-parallel", [](const Instance&, int kexp) { return near_parallel(kexp); }, 3, 1);
+  run_family("d: critical curve 10^-k from tangent to the contact curve", [](const Instance&, int kexp) { return near_tangent(kexp); }, 3, 1);
   run_family("e: shifted by 1e6", [](const Instance& in, int) { return transformed(in, 1.0, 1e6); }, 0, per_k);
   run_family("e: scaled by 1e-6", [](const Instance& in, int) { return transformed(in, 1e-6, 0.0); }, 0, per_k);
   j["families"] = families;
-  j["families_not_built"] = {"d: critical curve nearly tangent to the contact curve"};
+  j["families_not_built"] = json::array();
   int disagreements = random_tally.differs_tol, false_safe = random_tally.false_safe;
   for (const auto& [name, rows] : families.items())
     for (const auto& r : rows) {
