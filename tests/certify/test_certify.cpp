@@ -8,6 +8,7 @@
 #include "ics/io/error.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "hp_oracle.hpp"
 #include "oracle.hpp"
 
 using namespace ics;
@@ -253,4 +254,49 @@ TEST_CASE("explain: every constructed degeneracy is named exactly", "[certify][e
   const std::string loose = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": "0.1", "object_pose": [0,0,0],
     "discs": [["2.01","-0.2"],["2.6","1.6"],["0.4","1.5"]], "contact_edges": [0,1,2])";
   CHECK(certify::explain_scene(parse(plan_text(loose, "")).scene).empty());
+}
+
+TEST_CASE("exact verdicts agree with an independent quadruple-precision oracle at MaxICS x (1 +- 10^-k)",
+          "[certify][property]") {
+  // Rational grasps (feet from an interior point, loosened by 1e-9) on random polygons; the step
+  // ends at the exact MaxICS times 1 +- 10^-k, written with 45 digits. The oracle decides the end
+  // of the step (s = 1) and its middle in __float128, by direct geometry.
+  std::mt19937 rng(97);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int checked = 0;
+  for (int t = 0; t < 6; ++t) {
+    kernel::Scene s;
+    s.polygon = oracle::random_convex_polygon(rng, 3 + t % 5);
+    s.object_pose = {0, 0, 0};
+    if (!oracle::random_immobilizing_grasp(rng, s, 0.0)) continue;
+    for (int i = 0; i < 3; ++i) s.discs[i] -= 1e-9 * kernel::inward_normal(s.polygon, s.contact_edges[i]);
+    const io::SceneSpec spec = io::from_kernel(s);
+    const int k = t % 3;
+    const kernel::Vec2 dir = kernel::rotate(0.4 * U(rng), -kernel::inward_normal(s.polygon, s.contact_edges[k]));
+    const io::Point from = (*spec.discs)[k];
+    const io::Point towards{io::Number{io::format_double(s.discs[k].x() + dir.x()), 0},
+                            io::Number{io::format_double(s.discs[k].y() + dir.y()), 0}};
+    const certify::ExactMaxIcs m = certify::exact_max_ics_towards(spec, k, towards, 45);
+    for (const auto& [factor, safe] : std::vector<std::pair<std::string, bool>>{
+             {"1.001", false}, {"0.999", true}, {"1.000001", false}, {"0.999999", true},
+             {"1.0000000001", false}, {"0.9999999999", true}, {"1.00000000000001", false}, {"0.99999999999999", true},
+             {"1.000000000000000001", false}, {"0.999999999999999999", true}, {"1.00000000000000000001", false},
+             {"0.99999999999999999999", true}}) {
+      const auto to = certify::point_at_distance(from, towards, m.value, factor, "0", 45);
+      io::PlanSpec p;
+      p.scene = spec;
+      io::StepSpec st;
+      st.disc = k;
+      st.to = {io::parse_number(to[0], "x"), io::parse_number(to[1], "y")};
+      p.steps.push_back(st);
+      const bool exact = certify::certify_plan(p).verdict != Verdict::Refuted;
+      double hp_margin = 0;
+      const bool hp = oracle::hp_step_caged(p, 2, &hp_margin);
+      INFO("instance " << t << " factor " << factor << " hp margin " << hp_margin);
+      CHECK(exact == safe);
+      CHECK(hp == exact);
+      ++checked;
+    }
+  }
+  CHECK(checked >= 48);
 }
