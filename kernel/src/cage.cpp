@@ -135,6 +135,39 @@ EnclosureCheck check_enclosure(const CageFamily& fam, double delta, double toler
   return r;
 }
 
+double min_margin_on_arc(const CageFamily& fam, double delta, bool* empty, int* worst, double* wc, double* ws) {
+  const Harmonic p = fam.psi.at(delta);
+  const double a2 = p.cc * p.cc + p.cs * p.cs, amp = std::sqrt(a2);
+  *empty = p.c0 + amp < 0.0;
+  if (*empty) return 0.0;
+  const bool full = p.c0 >= amp;
+  // Ends of the arc: the roots of psi, (cos, sin) = (-c0 (cc, cs) +- (cs, -cc) sqrt(Z)) / A^2.
+  const double z = std::sqrt(std::max(0.0, a2 - p.c0 * p.c0));
+  double ec[2] = {1, 1}, es[2] = {0, 0};
+  if (!full) {
+    ec[0] = (-p.c0 * p.cc + p.cs * z) / a2, es[0] = (-p.c0 * p.cs - p.cc * z) / a2;
+    ec[1] = (-p.c0 * p.cc - p.cs * z) / a2, es[1] = (-p.c0 * p.cs + p.cc * z) / a2;
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int c = 0; c < 12; ++c) {
+    const Harmonic h = fam.margin[c].at(delta);
+    auto take = [&](double v, double co, double si) {
+      if (v < best) best = v, *worst = c, *wc = co, *ws = si;
+    };
+    if (!full) {
+      take(h.at(ec[0], es[0]), ec[0], es[0]);
+      take(h.at(ec[1], es[1]), ec[1], es[1]);
+    }
+    const double hamp = h.amplitude();
+    // The minimum direction -(cc, cs)/amp is on the arc iff psi there is >= 0.
+    if (hamp > 0.0 && (full || p.c0 * hamp - (p.cc * h.cc + p.cs * h.cs) >= 0.0))
+      take(h.c0 - hamp, -h.cc / hamp, -h.cs / hamp);
+    else if (hamp == 0.0 && full)
+      take(h.c0, 1.0, 0.0);
+  }
+  return best;
+}
+
 ImmobilizationCheck immobilization(const CageFrame& f, const std::array<Vec2, 3>& q) {
   ImmobilizationCheck r;
   r.spanning = true;

@@ -90,16 +90,61 @@ std::vector<double> roots(const Harmonic2& h) {
   return out;
 }
 
+int root_directions(const Harmonic& h, double* co, double* so) {
+  const double a2 = h.cc * h.cc + h.cs * h.cs;
+  if (a2 == 0.0) return 0;
+  const double amp = std::sqrt(a2);
+  const double ratio = -h.c0 / amp;  // cos(theta - phi)
+  if (ratio > 1.0 || ratio < -1.0) return 0;
+  const double cp = h.cc / amp, sp = h.cs / amp;  // (cos phi, sin phi)
+  const double w = std::sqrt(std::max(0.0, 1.0 - ratio * ratio));  // |sin(theta - phi)|
+  co[0] = cp * ratio + sp * w, so[0] = sp * ratio - cp * w;         // theta = phi - acos(ratio)
+  if (w == 0.0) return 1;
+  co[1] = cp * ratio - sp * w, so[1] = sp * ratio + cp * w;         // theta = phi + acos(ratio)
+  return 2;
+}
+
+int root_directions(const Harmonic2& h, double* co, double* so) {
+  const double scale = std::max({std::abs(h.c0), std::abs(h.c1), std::abs(h.s1), std::abs(h.c2), std::abs(h.s2)});
+  if (scale == 0.0) return 0;
+  constexpr double r = 0.70710678118654752440;
+  static const double kCos[4] = {1, r, 0, -r}, kSin[4] = {0, r, 1, r};
+  static const double kCos2[4] = {1, 0, -1, 0}, kSin2[4] = {0, 1, 0, -1};
+  int sh = 0;
+  double best = -1.0;
+  for (int k = 0; k < 4; ++k) {
+    const double v = std::abs(h.c0 - h.c1 * kCos[k] - h.s1 * kSin[k] + h.c2 * kCos2[k] + h.s2 * kSin2[k]);
+    if (v > best) best = v, sh = k;
+  }
+  const double cp = kCos[sh], sp = kSin[sh], c2p = kCos2[sh], s2p = kSin2[sh];
+  const double C1 = h.c1 * cp + h.s1 * sp, S1 = h.s1 * cp - h.c1 * sp;
+  const double C2 = h.c2 * c2p + h.s2 * s2p, S2 = h.s2 * c2p - h.c2 * s2p;
+  const double quartic[5] = {h.c0 + C1 + C2, 2 * S1 + 4 * S2, 2 * h.c0 - 6 * C2, 2 * S1 - 4 * S2, h.c0 - C1 + C2};
+  double ts[8];
+  const int m = real_roots(quartic, 5, ts);
+  for (int i = 0; i < m; ++i) {
+    const double t = ts[i], d = 1 + t * t;
+    const double cpsi = (1 - t * t) / d, spsi = 2 * t / d;  // psi = 2 atan(t), theta = phi + psi
+    co[i] = cp * cpsi - sp * spsi;
+    so[i] = sp * cpsi + cp * spsi;
+  }
+  return m;
+}
+
 std::vector<double> extremum_zero_deltas(const LinearHarmonic& h) {
+  double out[2];
+  const int m = extremum_zero_deltas(h, out);
+  return std::vector<double>(out, out + m);
+}
+
+int extremum_zero_deltas(const LinearHarmonic& h, double* out) {
   const Harmonic& a = h.a;
   const Harmonic& b = h.b;
   const double q2 = b.cc * b.cc + b.cs * b.cs - b.c0 * b.c0;
   const double q1 = 2 * (a.cc * b.cc + a.cs * b.cs - a.c0 * b.c0);
   const double q0 = a.cc * a.cc + a.cs * a.cs - a.c0 * a.c0;
   const double q[3] = {q0, q1, q2};
-  double out[2];
-  const int m = real_roots(q, 3, out);
-  return std::vector<double>(out, out + m);
+  return real_roots(q, 3, out);
 }
 
 bool Arc::contains(double theta) const {

@@ -2,6 +2,7 @@
 #include "ics/kernel/max_ics.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -23,36 +24,48 @@ namespace {
 
 struct Candidate {
   double delta;
-  CageEvent event;
+  CageEvent event;  ///< event.theta is filled lazily from (c, s) for the reported event
+  double c = 1.0, s = 0.0;
 };
 
 /// Candidate deltas at which the set of violated conditions on the feasible region can change.
 /// Between two consecutive candidates one enclosure test decides the whole cell.
-std::vector<Candidate> candidate_events(const CageFamily& fam) {
-  std::vector<Candidate> out;
-  out.reserve(48);
+/// At most 8 vertical + 8 contact + 16 interior + 2 arc candidates.
+struct Candidates {
+  std::array<Candidate, 40> items;
+  int n = 0;
+  void push_back(const Candidate& c) { items[n++] = c; }
+  Candidate* begin() { return items.data(); }
+  Candidate* end() { return items.data() + n; }
+};
+
+Candidates candidate_events(const CageFamily& fam) {
+  Candidates out;
   const int k = fam.moving;
-  auto on_contact_curve = [&](double theta, int c, const char* source) {
-    const double ct = std::cos(theta), st = std::sin(theta);
+  auto on_contact_curve = [&](double ct, double st, int c, const char* source) {
     const double b = fam.psi.b.at(ct, st);
     // Both branches count: a violation can enter through a receding boundary too (closing
     // moves; regression test "closing moves from loose cages").
     if (b == 0.0) return;  // an asymptote: never on the contact curve
     const double delta = -fam.psi.a.at(ct, st) / b;
-    CageEvent ev;
-    ev.source = source;
-    ev.condition = fam.condition[c];
-    ev.theta = theta;
-    ev.delta = delta;
-    out.push_back({delta, ev});
+    Candidate cand;
+    cand.delta = delta;
+    cand.event.source = source;
+    cand.event.condition = fam.condition[c];
+    cand.event.delta = delta;
+    cand.c = ct;
+    cand.s = st;
+    out.push_back(cand);
   };
+  double rc[4], rs[4];
   bool quartic_done[2] = {false, false};
   for (int c = 0; c < 12; ++c) {
     const LinearHarmonic& m = fam.margin[c];
     const EnclosureCondition& cond = fam.condition[c];
     if (m.is_vertical()) {
       // Critical curve of two fixed discs: a vertical line theta = root (quadratic in tan(theta/2)).
-      for (double th : roots(m.a)) on_contact_curve(th, c, "vertical");
+      const int nr = root_directions(m.a, rc, rs);
+      for (int r = 0; r < nr; ++r) on_contact_curve(rc[r], rs[r], c, "vertical");
       continue;
     }
     // Where the critical curve meets the contact curve. On the contact curve the slice is a
@@ -64,27 +77,43 @@ std::vector<Candidate> candidate_events(const CageFamily& fam) {
       const Harmonic2 h = product(m.a, fam.psi.b);
       const Harmonic2 g = product(fam.psi.a, m.b);
       const Harmonic2 diff{h.c0 - g.c0, h.c1 - g.c1, h.s1 - g.s1, h.c2 - g.c2, h.s2 - g.s2};
-      for (double th : roots(diff)) on_contact_curve(th, c, "contact");
+      const int nr = root_directions(diff, rc, rs);
+      for (int r = 0; r < nr; ++r) on_contact_curve(rc[r], rs[r], c, "contact");
     }
     // Local extremum of the critical curve: min over theta of the margin reaches zero.
-    for (double delta : extremum_zero_deltas(m)) {
-      CageEvent ev;
-      ev.source = "interior";
-      ev.condition = cond;
-      ev.theta = m.at(delta).argmin();
-      ev.delta = delta;
+    double deltas[2];
+    const int nd = extremum_zero_deltas(m, deltas);
+    for (int q = 0; q < nd; ++q) {
+      const double delta = deltas[q];
+      // The minimum direction of the margin at delta, without trigonometric calls.
+      const Harmonic hm = m.at(delta);
+      const double amp = hm.amplitude();
+      if (amp == 0.0) continue;
+      Candidate cand;
+      cand.delta = delta;
+      cand.event.source = "interior";
+      cand.event.condition = cond;
+      cand.event.delta = delta;
+      cand.c = -hm.cc / amp;
+      cand.s = -hm.cs / amp;
       // An interior event matters only inside the feasible region.
-      if (fam.psi(ev.theta, delta) >= 0.0) out.push_back({delta, ev});
+      if (fam.psi.at(delta).at(cand.c, cand.s) >= 0.0) out.push_back(cand);
     }
   }
   // The feasible arc appears, vanishes, or becomes the whole circle.
-  for (double delta : extremum_zero_deltas(fam.psi)) {
-    CageEvent ev;
-    ev.source = "arc";
-    ev.kind = CageEvent::Kind::Immobilized;
-    ev.theta = fam.psi.at(delta).argmax();
-    ev.delta = delta;
-    out.push_back({delta, ev});
+  double arc_deltas[2];
+  const int na = extremum_zero_deltas(fam.psi, arc_deltas);
+  for (int q = 0; q < na; ++q) {
+    const double delta = arc_deltas[q];
+    const Harmonic hp = fam.psi.at(delta);
+    const double amp = hp.amplitude();
+    Candidate cand;
+    cand.delta = delta;
+    cand.event.source = "arc";
+    cand.event.kind = CageEvent::Kind::Immobilized;
+    cand.event.delta = delta;
+    if (amp > 0.0) cand.c = hp.cc / amp, cand.s = hp.cs / amp;
+    out.push_back(cand);
   }
   return out;
 }
@@ -124,27 +153,31 @@ MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, d
                 " into the object; use a direction with (R n_k) . v < 0";
     return r;
   }
-  std::vector<Candidate> cand = candidate_events(fam);
-  cand.erase(std::remove_if(cand.begin(), cand.end(),
-                            [](const Candidate& c) { return !(c.delta > 0.0) || !std::isfinite(c.delta); }),
-             cand.end());
-  std::sort(cand.begin(), cand.end(), [](const Candidate& a, const Candidate& b) { return a.delta < b.delta; });
-  r.candidates = static_cast<int>(cand.size());
+  Candidates all = candidate_events(fam);
+  Candidate* last = std::remove_if(all.begin(), all.end(),
+                                   [](const Candidate& c) { return !(c.delta > 0.0) || !std::isfinite(c.delta); });
+  std::sort(all.begin(), last, [](const Candidate& a, const Candidate& b) { return a.delta < b.delta; });
+  const size_t ncand = static_cast<size_t>(last - all.begin());
+  const Candidate* cand = all.begin();
+  r.candidates = static_cast<int>(ncand);
 
   bool seen_arc = start.arc.kind != Arc::Kind::Point;
   double prev = 0.0;
-  const CageEvent* prev_event = nullptr;
+  const Candidate* prev_event = nullptr;
   const double far_step = std::max(1.0, std::abs(frame.line[0].d) + discs[0].norm());
-  for (size_t idx = 0; idx <= cand.size() + 8; ++idx) {
-    const double hi = idx < cand.size() ? cand[idx].delta : prev + far_step * std::ldexp(1.0, int(idx - cand.size()));
+  for (size_t idx = 0; idx <= ncand + 8; ++idx) {
+    const double hi = idx < ncand ? cand[idx].delta : prev + far_step * std::ldexp(1.0, int(idx - ncand));
     if (hi <= prev) {
-      if (idx < cand.size()) prev_event = &cand[idx].event;
+      if (idx < ncand) prev_event = &cand[idx];
       continue;
     }
     const double mid = 0.5 * (prev + hi);
-    const EnclosureCheck chk = check_enclosure(fam, mid, 0.0);
+    bool empty = false;
+    int worst = -1;
+    double wc = 1, ws = 0;
+    const double margin = min_margin_on_arc(fam, mid, &empty, &worst, &wc, &ws);
     bool ends = false;
-    if (chk.arc.empty()) {
+    if (empty) {
       if (!seen_arc && !start.snapped) {
         r.status = MaxIcsStatus::ClosesGrasp;
         r.message = "the grasp is immobilizing and this direction does not open it";
@@ -154,25 +187,29 @@ MaxIcsResult max_ics(const CageFrame& frame, const std::array<Vec2, 3>& discs, d
       if (ends) r.event.kind = CageEvent::Kind::Immobilized;
     } else {
       seen_arc = true;
-      ends = chk.min_margin < 0.0;
+      ends = margin < 0.0;
       if (ends) r.event.kind = CageEvent::Kind::Crossing;
     }
     if (ends) {
       r.status = MaxIcsStatus::Ok;
       r.max_ics = prev;
       const auto kind = r.event.kind;
-      if (prev_event) r.event = *prev_event;
-      else r.event.source = "start";
+      if (prev_event) {
+        r.event = prev_event->event;
+        r.event.theta = std::atan2(prev_event->s, prev_event->c);
+      } else {
+        r.event.source = "start";
+      }
       r.event.kind = kind;
       r.event.delta = prev;
-      if (kind == CageEvent::Kind::Crossing && (!prev_event || std::string(prev_event->source) == "arc")) {
-        r.event.condition = fam.condition[chk.worst];
-        r.event.theta = chk.worst_theta;
+      if (kind == CageEvent::Kind::Crossing && (!prev_event || std::string(prev_event->event.source) == "arc")) {
+        r.event.condition = fam.condition[worst];
+        r.event.theta = std::atan2(ws, wc);
       }
       return r;
     }
     prev = hi;
-    if (idx < cand.size()) prev_event = &cand[idx].event;
+    if (idx < ncand) prev_event = &cand[idx];
   }
   r.status = MaxIcsStatus::NotCaged;
   r.message = "no critical event found along this direction (the cage never breaks?)";

@@ -22,25 +22,33 @@ double horner(const double* c, int n, double x) {
   return r;
 }
 
-double refine(const double* c, int n, const double* dc, double lo, double hi) {
-  double flo = horner(c, n, lo);
+/// Safeguarded Newton on a sign-changing bracket (rtsafe): a Newton step when it stays inside
+/// the bracket and at least halves the previous step, a bisection otherwise.
+double refine(const double* c, int n, const double* dc, double lo, double hi, double flo, double fhi) {
   if (flo == 0.0) return lo;
-  double x = 0.5 * (lo + hi);
+  if (fhi == 0.0) return hi;
+  if (flo > 0) std::swap(lo, hi);  // orient so that f(lo) < 0 < f(hi)
+  double x = 0.5 * (lo + hi), dxold = std::abs(hi - lo), dx = dxold;
+  double f = horner(c, n, x), df = horner(dc, n - 1, x);
   for (int it = 0; it < 100; ++it) {
-    const double fx = horner(c, n, x);
-    if (fx == 0.0) return x;
-    if ((fx < 0) == (flo < 0)) {
-      lo = x;
-      flo = fx;
+    if ((((x - hi) * df - f) * ((x - lo) * df - f) > 0.0) || (std::abs(2.0 * f) > std::abs(dxold * df))) {
+      dxold = dx;
+      dx = 0.5 * (hi - lo);
+      x = lo + dx;
+      if (lo == x) return x;
     } else {
-      hi = x;
+      dxold = dx;
+      dx = f / df;
+      const double t = x;
+      x -= dx;
+      if (t == x) return x;
     }
-    const double dfx = horner(dc, n - 1, x);
-    double next = (dfx != 0.0) ? x - fx / dfx : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    const double eps = 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x));
-    if (std::abs(next - x) <= eps || hi - lo <= eps) return next;
-    x = next;
+    if (std::abs(dx) <= 2 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(x))) return x;
+    f = horner(c, n, x);
+    df = horner(dc, n - 1, x);
+    if (f == 0.0) return x;
+    if (f < 0.0) lo = x;
+    else hi = x;
   }
   return x;
 }
@@ -130,14 +138,17 @@ int real_roots(const double* coeffs, int n, double* out) {
     if (crit[i] > -bound && crit[i] < bound) pts[np++] = crit[i];
   pts[np++] = bound;
   int m = 0;
+  double fv[10];
+  for (int i = 0; i < np; ++i) fv[i] = horner(c, n, pts[i]);
   for (int i = 0; i + 1 < np; ++i) {
-    const double fl = horner(c, n, pts[i]), fr = horner(c, n, pts[i + 1]);
-    if ((fl < 0 && fr > 0) || (fl > 0 && fr < 0)) out[m++] = refine(c, n, dc, pts[i], pts[i + 1]);
+    const double fl = fv[i], fr = fv[i + 1];
+    if ((fl < 0 && fr > 0) || (fl > 0 && fr < 0)) out[m++] = refine(c, n, dc, pts[i], pts[i + 1], fl, fr);
   }
   for (int i = 0; i < ncrit; ++i) {
     const double x = crit[i];
-    if (std::abs(horner(c, n, x)) <= kDoubleRootTolerance * scale * std::max(1.0, std::pow(std::abs(x), n - 1)))
-      out[m++] = x;
+    double xp = 1.0;  // max(1, |x|)^(n-1) without pow
+    for (int d = 1; d < n; ++d) xp *= std::max(1.0, std::abs(x));
+    if (std::abs(horner(c, n, x)) <= kDoubleRootTolerance * scale * xp) out[m++] = x;
   }
   std::sort(out, out + m);
   return m;

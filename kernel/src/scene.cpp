@@ -35,8 +35,8 @@ double diameter(const std::vector<Vec2>& polygon) {
   double d = 0.0;
   if (n <= 16) {
     for (size_t i = 0; i < n; ++i)
-      for (size_t j = i + 1; j < n; ++j) d = std::max(d, (polygon[i] - polygon[j]).norm());
-    return d;
+      for (size_t j = i + 1; j < n; ++j) d = std::max(d, (polygon[i] - polygon[j]).squaredNorm());
+    return std::sqrt(d);
   }
   // Rotating calipers on a convex counter-clockwise polygon: O(n). The inner loop is bounded
   // so that a polygon that is not convex cannot make it spin.
@@ -65,9 +65,9 @@ double signed_distance(const std::vector<Vec2>& polygon, const Vec2& p) {
     const Vec2 ab = b - a;
     if (cross(ab, p - a) < 0) inside = false;
     const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (a + t * ab - p).norm());
+    best = std::min(best, (a + t * ab - p).squaredNorm());
   }
-  return inside ? -best : best;
+  return inside ? -std::sqrt(best) : std::sqrt(best);
 }
 
 namespace {
@@ -125,15 +125,16 @@ std::optional<ValidationError> validate_polygon(const std::vector<Vec2>& poly) {
       return ValidationError{"polygon", "is not convex (turns clockwise at vertex " + std::to_string((i + 1) % n) + ")"};
     }
   }
-  // Convex turns at every vertex can still wind more than once: require total turning 2 pi.
-  double total = 0.0;
+  // Left turns at every vertex can still wind more than once: count the passages of the edge
+  // direction from the lower half-plane to the upper one (once per turn; no trigonometry).
+  int wraps = 0;
+  auto upper = [](const Vec2& d) { return d.y() > 0 || (d.y() == 0 && d.x() > 0); };
   for (size_t i = 0; i < n; ++i) {
     const Vec2 u = poly[(i + 1) % n] - poly[i];
     const Vec2 v = poly[(i + 2) % n] - poly[(i + 1) % n];
-    total += std::atan2(cross(u, v), u.dot(v));
+    if (!upper(u) && upper(v)) ++wraps;
   }
-  if (total > 2 * 3.14159265358979323846 + 1e-6)
-    return ValidationError{"polygon", "is self-intersecting (winds more than once)"};
+  if (wraps != 1) return ValidationError{"polygon", "is self-intersecting (winds " + std::to_string(wraps) + " times)"};
   return std::nullopt;
 }
 

@@ -75,6 +75,12 @@ struct EnclosureCheck {
 };
 EnclosureCheck check_enclosure(const CageFamily& family, double delta, double tolerance = 0.0);
 
+/// The same decision without trigonometric calls (the arc's ends from square roots), for the
+/// cell tests of MaxICS: the smallest margin over the arc at delta, or *empty = true. Writes the
+/// worst condition and the (cos, sin) of where it is reached.
+double min_margin_on_arc(const CageFamily& family, double delta, bool* empty, int* worst, double* worst_cos,
+                         double* worst_sin);
+
 /// Equilibrium test: the three contact normals (at the object's pose) are concurrent and
 /// positively span. Returns the normalised slice value max psi (0: immobilizing; < 0: the
 /// discs overlap the object; > 0: loosely caged) and the orientation where it is reached.

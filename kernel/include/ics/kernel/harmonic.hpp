@@ -59,10 +59,17 @@ std::vector<double> roots(const Harmonic& h);
 /// with the shift phi chosen away from the roots, then polished by Newton's method.
 std::vector<double> roots(const Harmonic2& h);
 
+/// The same roots as (cos theta, sin theta) pairs, without trigonometric calls (at most 2 for a
+/// first harmonic, 4 for a second one). Returns how many were written.
+int root_directions(const Harmonic& h, double* cos_out, double* sin_out);
+int root_directions(const Harmonic2& h, double* cos_out, double* sin_out);
+
 /// Values of delta at which min over theta of h(., delta) is zero, i.e.
 /// (a.cc + delta b.cc)^2 + (a.cs + delta b.cs)^2 = (a.c0 + delta b.c0)^2 (a quadratic in delta).
 /// These are where the set {h >= 0} changes between empty, an arc and the whole circle.
 std::vector<double> extremum_zero_deltas(const LinearHarmonic& h);
+/// Allocation-free form: writes at most 2 values, returns how many.
+int extremum_zero_deltas(const LinearHarmonic& h, double* out);
 
 /// A closed arc of orientations [centre - half_width, centre + half_width].
 struct Arc {
