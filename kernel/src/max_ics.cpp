@@ -57,7 +57,7 @@ Candidates candidate_events(const CageFamily& fam) {
     cand.s = st;
     out.push_back(cand);
   };
-  double rc[4], rs[4];
+  double rc[8], rs[8];  // real_roots writes at most the degree's count; 8 is its contract
   bool quartic_done[2] = {false, false};
   for (int c = 0; c < 12; ++c) {
     const LinearHarmonic& m = fam.margin[c];

@@ -139,16 +139,22 @@ int real_roots(const double* coeffs, int n, double* out) {
   pts[np++] = bound;
   int m = 0;
   double fv[10];
+  bool change[10] = {false};
   for (int i = 0; i < np; ++i) fv[i] = horner(c, n, pts[i]);
   for (int i = 0; i + 1 < np; ++i) {
     const double fl = fv[i], fr = fv[i + 1];
-    if ((fl < 0 && fr > 0) || (fl > 0 && fr < 0)) out[m++] = refine(c, n, dc, pts[i], pts[i + 1], fl, fr);
+    change[i] = (fl < 0 && fr > 0) || (fl > 0 && fr < 0);
+    if (change[i]) out[m++] = refine(c, n, dc, pts[i], pts[i + 1], fl, fr);
   }
-  for (int i = 0; i < ncrit; ++i) {
-    const double x = crit[i];
+  // A critical point where the value nearly vanishes is a (near-)double root, unless a sign
+  // change next to it already accounts for it: then at most deg(c) roots are reported
+  // (regression: a quartic reported five roots and overran its caller's array).
+  for (int i = 1; i + 1 < np; ++i) {
+    if (change[i - 1] || change[i]) continue;
+    const double x = pts[i];
     double xp = 1.0;  // max(1, |x|)^(n-1) without pow
     for (int d = 1; d < n; ++d) xp *= std::max(1.0, std::abs(x));
-    if (std::abs(horner(c, n, x)) <= kDoubleRootTolerance * scale * xp) out[m++] = x;
+    if (std::abs(fv[i]) <= kDoubleRootTolerance * scale * xp && m < n - 1) out[m++] = x;
   }
   std::sort(out, out + m);
   return m;

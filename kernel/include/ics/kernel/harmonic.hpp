@@ -60,7 +60,7 @@ std::vector<double> roots(const Harmonic& h);
 std::vector<double> roots(const Harmonic2& h);
 
 /// The same roots as (cos theta, sin theta) pairs, without trigonometric calls (at most 2 for a
-/// first harmonic, 4 for a second one). Returns how many were written.
+/// first harmonic, 4 for a second one; give arrays of 8). Returns how many were written.
 int root_directions(const Harmonic& h, double* cos_out, double* sin_out);
 int root_directions(const Harmonic2& h, double* cos_out, double* sin_out);
 
