@@ -78,3 +78,18 @@ TEST_CASE("real_roots solves cubics in closed form: one and three real roots", "
   REQUIRE(one.size() == 1);
   CHECK(one[0] == Approx(0.7));
 }
+
+TEST_CASE("regression: real_roots never reports more roots than the degree", "[polynomial]") {
+  // Near-double roots next to simple ones once produced five roots for a quartic (and a stack
+  // overflow in a caller with room for four), found by the sanitizer build.
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int t = 0; t < 20000; ++t) {
+    const double a = U(rng), e = std::pow(10.0, -16 * std::abs(U(rng)));
+    std::vector<double> r = {a, a + e, U(rng), U(rng)};
+    const auto c = from_roots(r, 1.0 + U(rng) * 0.5);
+    CHECK(real_roots(c).size() <= 4);
+    double out[8];
+    CHECK(real_roots(c.data(), 5, out) <= 4);
+  }
+}
