@@ -47,45 +47,18 @@ double wrap_angle(double theta) {
 }
 
 std::vector<double> roots(const Harmonic& h) {
-  const double amp = h.amplitude();
-  if (amp == 0.0) return {};
-  const double ratio = -h.c0 / amp;
-  if (ratio > 1.0 || ratio < -1.0) return {};
-  const double phi = std::atan2(h.cs, h.cc);
-  const double w = std::acos(ratio);
-  if (w == 0.0) return {wrap_angle(phi)};
-  return {wrap_angle(phi - w), wrap_angle(phi + w)};
+  double co[2], so[2];
+  const int m = root_directions(h, co, so);
+  std::vector<double> out;
+  for (int i = 0; i < m; ++i) out.push_back(wrap_angle(std::atan2(so[i], co[i])));
+  return out;
 }
 
 std::vector<double> roots(const Harmonic2& h) {
-  const double scale = std::max({std::abs(h.c0), std::abs(h.c1), std::abs(h.s1), std::abs(h.c2), std::abs(h.s2)});
-  if (scale == 0.0) return {};
-  // The substitution t = tan((theta - phi)/2) loses the root theta = phi + pi; pick phi where
-  // |h(phi + pi)| is largest among four shifts so that no root sits near t = infinity.
-  // cos/sin of phi and 2 phi for phi = 0, pi/4, pi/2, 3 pi/4 (no trigonometric calls).
-  constexpr double r = 0.70710678118654752440;
-  static const double kCos[4] = {1, r, 0, -r}, kSin[4] = {0, r, 1, r};
-  static const double kCos2[4] = {1, 0, -1, 0}, kSin2[4] = {0, 1, 0, -1};
-  int best_shift = 0;
-  double best = -1.0;
-  for (int s = 0; s < 4; ++s) {
-    // h(phi + pi) = c0 - (c1 cos phi + s1 sin phi) + (c2 cos 2phi + s2 sin 2phi)
-    const double v = std::abs(h.c0 - h.c1 * kCos[s] - h.s1 * kSin[s] + h.c2 * kCos2[s] + h.s2 * kSin2[s]);
-    if (v > best) best = v, best_shift = s;
-  }
-  const double phi = best_shift * kPi / 4;
-  const double cp = kCos[best_shift], sp = kSin[best_shift], c2p = kCos2[best_shift], s2p = kSin2[best_shift];
-  // Rewrite h(phi + psi) in psi.
-  const double C1 = h.c1 * cp + h.s1 * sp, S1 = h.s1 * cp - h.c1 * sp;
-  const double C2 = h.c2 * c2p + h.s2 * s2p, S2 = h.s2 * c2p - h.c2 * s2p;
-  // (1 + t^2)^2 h = quartic in t.
-  const double quartic[5] = {h.c0 + C1 + C2, 2 * S1 + 4 * S2, 2 * h.c0 - 6 * C2, 2 * S1 - 4 * S2, h.c0 - C1 + C2};
-  double ts[8];
-  const int m = real_roots(quartic, 5, ts);
+  double co[8], so[8];
+  const int m = root_directions(h, co, so);
   std::vector<double> out;
-  out.reserve(m);
-  // real_roots refines t to full precision already; theta = phi + 2 atan(t) keeps it.
-  for (int i = 0; i < m; ++i) out.push_back(wrap_angle(phi + 2 * std::atan(ts[i])));
+  for (int i = 0; i < m; ++i) out.push_back(wrap_angle(std::atan2(so[i], co[i])));
   std::sort(out.begin(), out.end());
   return out;
 }
