@@ -39,12 +39,16 @@ std::string fp_plan_verdict(const io::PlanSpec& plan) {
 
 namespace {
 
-int run_certify(const std::string& path, bool as_json, bool fp, bool strict_poses) {
+int run_certify(const std::string& path, bool as_json, bool fp, bool strict_poses, bool exact_only) {
   const io::PlanSpec plan = io::load_plan(path);
   const auto progress = terminal_progress();
-  const ce::Report rep = ce::certify_plan(plan, progress ? [&](size_t done, size_t total) {
-    progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
-  } : std::function<void(size_t, size_t)>());
+  ce::CertifyOptions options;
+  options.exact_only = exact_only;
+  if (progress)
+    options.progress = [&](size_t done, size_t total) {
+      progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
+    };
+  const ce::Report rep = ce::certify_plan(plan, options);
   if (progress) std::fprintf(stderr, "\r%78s\r", "");
   std::vector<std::string> fpv;
   std::string fp_start;
@@ -62,6 +66,8 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
       j["min_slack"] = std::isfinite(s.min_slack) ? json(s.min_slack) : json(nullptr);
       j["cells"] = s.cells;
       j["cross_checked"] = s.cross_checked;
+      j["decided_by"] = ce::to_string(s.decided_by);
+      j["filter_fallback"] = s.filter_fallback;
     }
     if (s.pose_outside_bound) j["pose_outside_bound"] = *s.pose_outside_bound;
     j["witness"] = s.witness ? witness_json(*s.witness) : json(nullptr);
@@ -86,7 +92,12 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
       j["pose_warnings"].push_back({{"step", k}, {"outside_by_at_most", *rep.steps[k].pose_outside_bound},
                                     {"message", "the recorded object_pose is outside the exact cage after the step"}});
     if (strict_poses) j["strict_poses"] = poses_fail ? "failed" : "passed";
-    j["arithmetic"] = "exact (CORE::Expr, CGAL exact kernel, MPFI)";
+    j["arithmetic"] = rep.exact_only ? "exact (CORE::Expr, CGAL exact kernel, MPFI)"
+                                     : "interval filter (CGAL::Interval_nt), then exact (CORE::Expr, CGAL exact kernel, MPFI)";
+    j["filter"] = {{"exact_only", rep.exact_only},
+                   {"filtered_steps", rep.filtered_steps},
+                   {"exact_steps", rep.exact_steps},
+                   {"fallbacks", rep.filter_fallbacks}};
     if (fp) {
       j["fp_start"] = fp_start;
       j["fp_disagreements"] = fp_differs;
@@ -113,6 +124,12 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
     std::printf("\n");
   }
   if (fp) std::printf("floating point disagrees with exact on %d step(s)\n", fp_differs);
+  if (rep.exact_only)
+    std::printf("exact path on all %d caged step(s) (--exact-only)\n", rep.exact_steps);
+  else
+    std::printf("filter decided %d of %d caged step(s); exact path on %d (the filter could not decide or found a "
+                "violation)\n",
+                rep.filtered_steps, rep.filtered_steps + rep.exact_steps, rep.filter_fallbacks);
   for (int k : rep.pose_warnings)
     std::printf("%s: step %d: the recorded object_pose is outside the exact cage after the step (by at most %.3g)\n",
                 poses_fail ? "error" : "warning", k, *rep.steps[k].pose_outside_bound);
@@ -147,7 +164,7 @@ int run_explain(const std::string& path, bool as_json) {
 void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
     std::string plan;
-    bool json = false, fp = false, strict_poses = false;
+    bool json = false, fp = false, strict_poses = false, exact_only = false;
   };
   auto o = std::make_shared<Opts>();
   auto* c = app.add_subcommand("certify", "decide exactly whether a plan keeps the object caged at every instant");
@@ -155,9 +172,11 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   c->add_flag("--json", o->json, "print one JSON object");
   c->add_flag("--fp", o->fp, "also make the checks in floating point and report where they differ");
   c->add_flag("--strict-poses", o->strict_poses, "fail (exit 1) when a recorded object_pose is outside the exact cage");
+  c->add_flag("--exact-only", o->exact_only,
+              "decide every step on the exact path (no interval filter first): the reference, and slower");
   c->footer("Exit status: 0 certified, 3 critical (caged with zero margin), 1 refuted (or, with --strict-poses, a "
             "recorded pose outside the cage), 2 invalid input.");
-  c->callback([o, &action] { action = [o] { return run_certify(o->plan, o->json, o->fp, o->strict_poses); }; });
+  c->callback([o, &action] { action = [o] { return run_certify(o->plan, o->json, o->fp, o->strict_poses, o->exact_only); }; });
 
   auto* x = app.add_subcommand("explain", "report, exactly, every degeneracy of a scene or a plan");
   x->add_option("input", o->plan, "scene or plan file")->required();

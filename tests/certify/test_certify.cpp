@@ -4,6 +4,7 @@
 #include <random>
 #include <set>
 
+#include "both_paths.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "ics/kernel/max_ics.hpp"
@@ -13,6 +14,7 @@
 
 using namespace ics;
 using certify::Verdict;
+using testing::certify_both;
 using kernel::Vec2;
 
 namespace {
@@ -51,7 +53,7 @@ TEST_CASE("exact: a rational immobilizing grasp certifies a release up to MaxICS
     INFO("offset " << offset);
     const auto to = certify::point_at_distance({io::Number{"2", 2}, io::Number{"0", 0}}, {io::Number{"2", 2}, io::Number{"-1", -1}},
                                                m.value, "1", offset, 45);
-    const auto rep = certify::certify_plan(parse(plan_text(kTriangle, R"({"disc": 0, "to": [")" + to[0] + R"(", ")" + to[1] + R"("]})")));
+    const auto rep = certify_both(parse(plan_text(kTriangle, R"({"disc": 0, "to": [")" + to[0] + R"(", ")" + to[1] + R"("]})")));
     CHECK(rep.verdict == verdict);
     CHECK(rep.start == Verdict::Certified);
     if (verdict == Verdict::Refuted) {
@@ -65,7 +67,7 @@ TEST_CASE("exact: a rational immobilizing grasp certifies a release up to MaxICS
 TEST_CASE("exact: closing exactly onto immobilization is critical; a hair short certified, past refuted", "[certify]") {
   const std::string release = R"({"disc": 0, "to": [2, "-0.5"]}, )";
   const auto verdict = [&](const std::string& y) {
-    return certify::certify_plan(parse(plan_text(kTriangle, release + R"({"disc": 0, "to": [2, ")" + y + R"("]})"))).verdict;
+    return certify_both(parse(plan_text(kTriangle, release + R"({"disc": 0, "to": [2, ")" + y + R"("]})"))).verdict;
   };
   CHECK(verdict("0") == Verdict::Critical);
   CHECK(verdict("-1e-30") == Verdict::Certified);
@@ -77,7 +79,7 @@ TEST_CASE("exact: contacts exactly at edge ends make the start critical", "[cert
   // (4,0) and edge 2 at its last vertex (0,0): zero margin exactly.
   const std::string scene = R"("polygon": [[0,0],[4,0],[2,4]], "disc_radius": 0, "object_pose": [0,0,0],
     "discs": [[2,0],[4,0],[0,0]], "contact_edges": [0,1,2])";
-  const auto rep = certify::certify_plan(parse(plan_text(scene, "")));
+  const auto rep = certify_both(parse(plan_text(scene, "")));
   CHECK(rep.start == Verdict::Critical);
   CHECK(rep.verdict == Verdict::Critical);
 }
@@ -85,11 +87,11 @@ TEST_CASE("exact: contacts exactly at edge ends make the start critical", "[cert
 TEST_CASE("exact: parallel contacted edges and bad plans are invalid input", "[certify]") {
   const std::string rect = R"("polygon": [[0,0],[2,0],[2,1],[0,1]], "disc_radius": 0, "object_pose": [0,0,0],
     "discs": [[1,0],[2,"0.5"],[1,1]], "contact_edges": [0,1,2])";
-  CHECK_THROWS_WITH(certify::certify_plan(parse(plan_text(rect, ""))), Catch::Contains("parallel"));
+  CHECK_THROWS_WITH(certify_both(parse(plan_text(rect, ""))), Catch::Contains("parallel"));
   // Does not start caged and has no approach.
   const std::string open = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": 0, "object_pose": [0,0,0],
     "discs": [[2,-3],["2.5","1.5"],["0.5","1.5"]], "contact_edges": [0,1,2])";
-  CHECK_THROWS_WITH(certify::certify_plan(parse(plan_text(open, ""))), Catch::Contains("does not start caged"));
+  CHECK_THROWS_WITH(certify_both(parse(plan_text(open, ""))), Catch::Contains("does not start caged"));
   CHECK_THROWS_AS(parse(plan_text(kTriangle, R"({"disc": 3, "to": [0, 0]})")), io::InputError);
   CHECK_THROWS_AS(parse(plan_text(kTriangle, R"({"disc": 0, "to": [2, "-0.1"]}, {"disc": 1, "to": [3, 3], "approach": true})")),
                   io::InputError);
@@ -101,7 +103,7 @@ TEST_CASE("exact: an approach through the object is refuted, around it certified
   const std::string scene = R"("polygon": [[0,0],[4,0],[1,3]], "disc_radius": "0.1", "object_pose": [0,0,"0.01"],
     "discs": [[2,-3],[5,3],[-2,2]], "contact_edges": [0,1,2])";
   // Disc 0 straight up through the triangle: collision.
-  const auto bad = certify::certify_plan(parse(plan_text(scene, R"({"disc": 0, "to": [2, 5], "approach": true}, {"disc": 0, "to": [2, 6]})")));
+  const auto bad = certify_both(parse(plan_text(scene, R"({"disc": 0, "to": [2, 5], "approach": true}, {"disc": 0, "to": [2, 6]})")));
   CHECK(bad.verdict == Verdict::Refuted);
   CHECK(bad.steps[0].witness->kind == "collision");
 }
@@ -111,7 +113,7 @@ TEST_CASE("exact: planner plans are certified as written, r = 0 and r > 0", "[ce
     const planner::PlanResult pr = planner::plan_manipulation(planner::paper_demo_scene(r), planner::paper_demo_goal(), {});
     REQUIRE(pr.status == planner::Status::Solved);
     const io::PlanSpec spec = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
-    const certify::Report rep = certify::certify_plan(spec);
+    const certify::Report rep = certify_both(spec);
     CHECK(rep.verdict == Verdict::Certified);
     for (const auto& s : rep.steps) {
       CHECK(s.verdict == Verdict::Certified);
@@ -138,7 +140,7 @@ TEST_CASE("exact: planner plans are certified as written, r = 0 and r > 0", "[ce
     INFO("polygon " << t << ": " << pr.message);
     if (pr.status != planner::Status::Solved) continue;
     const io::PlanSpec spec = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
-    const certify::Report rep = certify::certify_plan(spec);
+    const certify::Report rep = certify_both(spec);
     CHECK(rep.verdict == Verdict::Certified);
     if (rep.first_failure) INFO("first failure " << *rep.first_failure);
     if (rep.verdict == Verdict::Certified) ++certified;
@@ -166,7 +168,7 @@ TEST_CASE("exact mutations of a planner plan: past MaxICS refuted, short of it c
       p.steps.resize(i + 1);
       const auto to = certify::point_at_distance(from, st.to, m.value, factor, offset, 45);
       p.steps[i].to = {io::parse_number(to[0], "x"), io::parse_number(to[1], "y")};
-      const certify::Report rep = certify::certify_plan(p);
+      const certify::Report rep = certify_both(p);
       CHECK(rep.steps[i].verdict == want);
     }
     ++mutated;
@@ -212,7 +214,7 @@ TEST_CASE("regression: a violation strictly inside a step is found (a root isola
     "disc_radius": 0, "object_pose": [0, 0, 0], "contact_edges": [4, 0, 3],
     "discs": [[-0.29259127105704474, -0.9123552984888174], [0.8046366749285131, 0.43978613962768992],
               [-0.6784024274055829, 0.43205259822764713]])";
-  const auto rep = certify::certify_plan(parse(plan_text(scene, R"({"disc": 2, "to": [-0.32797672499894104, 0.59388568390485597]})")));
+  const auto rep = certify_both(parse(plan_text(scene, R"({"disc": 2, "to": [-0.32797672499894104, 0.59388568390485597]})")));
   REQUIRE(rep.verdict == Verdict::Refuted);
   REQUIRE(rep.steps[0].witness);
   CHECK(rep.steps[0].witness->s > 0.0);
@@ -289,7 +291,7 @@ TEST_CASE("exact verdicts agree with an independent quadruple-precision oracle a
       st.disc = k;
       st.to = {io::parse_number(to[0], "x"), io::parse_number(to[1], "y")};
       p.steps.push_back(st);
-      const bool exact = certify::certify_plan(p).verdict != Verdict::Refuted;
+      const bool exact = certify_both(p).verdict != Verdict::Refuted;
       double hp_margin = 0;
       const bool hp = oracle::hp_step_caged(p, 2, &hp_margin);
       INFO("instance " << t << " factor " << factor << " hp margin " << hp_margin);
@@ -299,4 +301,41 @@ TEST_CASE("exact verdicts agree with an independent quadruple-precision oracle a
     }
   }
   CHECK(checked >= 48);
+}
+
+TEST_CASE("filter: where intervals cannot decide, the exact path does (releases, closings, edge ends)", "[certify][filter]") {
+  auto decided = [](const certify::Report& r, size_t step) { return r.steps.at(step).decided_by; };
+  // A release from the exactly immobilizing grasp: the slice's candidate vanishes at s = 0.
+  const auto release = certify_both(parse(plan_text(kTriangle, R"({"disc": 0, "to": [2, "-0.5"]})")));
+  CHECK(release.verdict == Verdict::Certified);
+  CHECK(decided(release, 0) == certify::DecidedBy::Exact);
+  CHECK(release.steps[0].filter_fallback);
+  // Released, then closed exactly onto immobilization (critical), 1e-30 short (certified, but
+  // far below what doubles resolve) and 1e-30 past (refuted): all three on the exact path; the
+  // release itself too. A second release by 1/4 of the first, from a generic configuration, is
+  // the filter's.
+  for (const auto& [y, verdict] : std::vector<std::pair<std::string, Verdict>>{
+           {"0", Verdict::Critical}, {"-1e-30", Verdict::Certified}, {"1e-30", Verdict::Refuted}}) {
+    INFO("closing to y = " << y);
+    const auto r = certify_both(parse(plan_text(
+        kTriangle, R"({"disc": 0, "to": [2, "-0.5"]}, {"disc": 1, "to": ["2.6", "1.4"]}, {"disc": 1, "to": ["2.5", "1.5"]}, {"disc": 0, "to": [2, ")" + y + R"("]})")));
+    CHECK(r.steps[3].verdict == verdict);
+    CHECK(decided(r, 3) == certify::DecidedBy::Exact);
+    CHECK(r.steps[3].filter_fallback);
+    CHECK(decided(r, 1) == certify::DecidedBy::Filter);
+    CHECK(decided(r, 2) == certify::DecidedBy::Filter);
+  }
+  // Contacts exactly at edge ends: the start is critical and a step from it is not the filter's.
+  const std::string ends = R"("polygon": [[0,0],[4,0],[2,4]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[2,0],[4,0],[0,0]], "contact_edges": [0,1,2])";
+  const auto at_ends = certify_both(parse(plan_text(ends, R"({"disc": 0, "to": [2, "-0.25"]})")));
+  CHECK(decided(at_ends, 0) == certify::DecidedBy::Exact);
+  // --exact-only: nothing on the filter.
+  certify::CertifyOptions exact_only;
+  exact_only.exact_only = true;
+  const auto e = certify::certify_plan(parse(plan_text(kTriangle, R"({"disc": 0, "to": [2, "-0.5"]}, {"disc": 1, "to": ["2.6", "1.4"]})")), exact_only);
+  CHECK(e.filtered_steps == 0);
+  CHECK(e.exact_steps == 2);
+  CHECK(e.filter_fallbacks == 0);
+  CHECK(decided(e, 1) == certify::DecidedBy::Exact);
 }

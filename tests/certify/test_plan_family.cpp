@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <random>
 
+#include "both_paths.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/io/json.hpp"
 #include "ics/planner/manipulation.hpp"
@@ -12,6 +13,7 @@
 
 using namespace ics;
 using certify::Verdict;
+using testing::certify_both;
 using kernel::Vec2;
 
 namespace {
@@ -93,7 +95,7 @@ Outcome plan_and_certify(const UserScene& u, const Vec2& move, double turn) {
   o.plan = planner::plan_scene(spec, u.goal(move, turn), {});
   if (o.plan.status != planner::Status::Solved) return o;
   o.written = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(o.plan, spec))));
-  o.report = certify::certify_plan(o.written);
+  o.report = certify_both(o.written);
   return o;
 }
 
@@ -216,7 +218,7 @@ TEST_CASE("regression: the README's grasp scene plan certifies (the plan rewrote
   const io::PlanSpec written = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(r, spec))));
   CHECK(written.scene.disc_radius.text == "0.05");
   CHECK(written.scene.polygon[2][0].text == "1/2");
-  CHECK(certify::certify_plan(written).verdict == Verdict::Certified);
+  CHECK(certify_both(written).verdict == Verdict::Certified);
 }
 
 TEST_CASE("regression: a 1e-6 triangle 1e6 away plans like the unit one and certifies", "[plan][certify]") {
@@ -231,6 +233,6 @@ TEST_CASE("regression: a 1e-6 triangle 1e6 away plans like the unit one and cert
   REQUIRE(rt.status == planner::Status::Solved);
   REQUIRE(ru.status == planner::Status::Solved);
   CHECK(rt.plan.steps.size() == ru.plan.steps.size());
-  CHECK(certify::certify_plan(io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(rt, st))))).verdict ==
+  CHECK(certify_both(io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(rt, st))))).verdict ==
         Verdict::Certified);
 }

@@ -5,12 +5,14 @@
 #include <functional>
 #include <random>
 
+#include "both_paths.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "oracle.hpp"
 
 using namespace ics;
 using certify::Verdict;
+using testing::certify_both;
 
 namespace {
 using i128 = __int128;
@@ -105,7 +107,7 @@ GridPlan grid_plan(const planner::Plan& plan, size_t max_steps) {
 }
 
 std::vector<Verdict> verdicts(const GridPlan& g, std::optional<int>* first = nullptr) {
-  const certify::Report r = certify::certify_plan(g.spec());
+  const certify::Report r = certify_both(g.spec());
   std::vector<Verdict> v{r.start};
   for (const auto& s : r.steps) v.push_back(s.verdict);
   if (first) *first = r.first_failure;

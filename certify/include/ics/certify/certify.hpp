@@ -36,6 +36,13 @@ struct Witness {
   int edge = -1;
 };
 
+/// The stage of the certifier that decided a step.
+enum class DecidedBy {
+  Filter,  ///< certified intervals decided every sign (a `certified` verdict)
+  Exact,   ///< exact arithmetic (every `critical` and `refuted` verdict, and approach steps)
+};
+const char* to_string(DecidedBy d);
+
 struct StepReport {
   int index = 0;
   bool approach = false;
@@ -53,6 +60,11 @@ struct StepReport {
   bool pose_outside = false;
   int cells = 0;  ///< cells of the motion parameter examined
   bool cross_checked = false;  ///< the arrangement test of the segments agreed at the samples
+  /// Which stage decided the step: the interval filter (only ever `certified`) or the exact path.
+  DecidedBy decided_by = DecidedBy::Exact;
+  /// The filter ran and could not decide (an interval contained zero), or found a violation
+  /// that the exact path then decided and described.
+  bool filter_fallback = false;
 };
 
 struct Report {
@@ -65,11 +77,25 @@ struct Report {
   std::string note;
   /// Steps whose recorded pose is outside the exact cage (StepReport::pose_outside).
   std::vector<int> pose_warnings;
+  int filtered_steps = 0;    ///< caged steps the filter decided
+  int exact_steps = 0;       ///< caged steps the exact path decided
+  int filter_fallbacks = 0;  ///< of those, steps the filter tried first
+  bool exact_only = false;   ///< the filter was off (CertifyOptions::exact_only)
 };
 
-/// Certifies a plan as written. Throws io::InputError for invalid plans (exit status 2).
-/// `progress`, when given, is called after each step with (steps done, steps in all).
-Report certify_plan(const io::PlanSpec& plan, const std::function<void(size_t, size_t)>& progress = {});
+struct CertifyOptions {
+  /// Every step on the exact path (the reference the filtered path is tested against).
+  bool exact_only = false;
+  /// Called after each step with (steps done, steps in all), when given.
+  std::function<void(size_t, size_t)> progress;
+};
+
+/// Certifies a plan as written: each caged step goes through the interval filter first and to
+/// the exact path when the filter cannot decide it. Throws io::InputError for invalid plans
+/// (exit status 2).
+Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options = {});
+/// The same with a progress callback.
+Report certify_plan(const io::PlanSpec& plan, const std::function<void(size_t, size_t)>& progress);
 
 /// Exact MaxICS of disc k along (dx, dy) (normalised exactly): an isolating interval with
 /// rational end points of relative width below 10^-digits.

@@ -1,0 +1,205 @@
+// The filter stage: interval coefficients, Bernstein root isolation on [0, 1], interval signs at
+// the cells' samples and ends (CGAL's filtered-predicate design; FILTER.md).
+#include "interval_filter.hpp"
+
+#include <gmp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "cross_check.hpp"
+
+namespace ics::certify::exact {
+namespace {
+
+int strict_sign(const Iv& x) { return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : 0; }
+
+/// Sign variations of the coefficients, or -1 when one of them has no decided sign.
+int variations(const std::vector<Iv>& b) {
+  int v = 0, last = 0;
+  for (const Iv& x : b) {
+    const int s = strict_sign(x);
+    if (s == 0) return -1;
+    if (last != 0 && s != last) ++v;
+    last = s;
+  }
+  return v;
+}
+
+/// Bernstein coefficients on [0, 1] of a polynomial in the power basis:
+/// b_k = sum_{i <= k} C(k, i) / C(n, i) a_i.
+std::vector<Iv> to_bernstein(const PolyT<Iv>& a) {
+  const int n = static_cast<int>(a.size()) - 1;
+  auto binom = [](int m, int k) {
+    double r = 1;
+    for (int i = 1; i <= k; ++i) r = r * (m - k + i) / i;  // exact for the small degrees here
+    return r;
+  };
+  std::vector<Iv> b(n + 1, Iv(0));
+  for (int k = 0; k <= n; ++k)
+    for (int i = 0; i <= k; ++i) b[k] += Iv(binom(k, i)) / Iv(binom(n, i)) * a[i];
+  return b;
+}
+
+/// de Casteljau at the midpoint: the coefficients on the left and right halves.
+void halve(const std::vector<Iv>& b, std::vector<Iv>& left, std::vector<Iv>& right) {
+  const size_t n = b.size() - 1;
+  std::vector<Iv> t = b;
+  left.assign(n + 1, Iv(0));
+  right.assign(n + 1, Iv(0));
+  left[0] = t[0];
+  right[n] = t[n];
+  for (size_t r = 1; r <= n; ++r) {
+    for (size_t i = 0; i + r <= n; ++i) t[i] = (t[i] + t[i + 1]) * Iv(0.5);
+    left[r] = t[0];
+    right[n - r] = t[n - r];
+  }
+}
+
+/// Narrows a box with one simple root to the half holding it (the sign at the midpoint decides).
+void narrow(RootBox& box) {
+  std::vector<Iv> left, right;
+  halve(box.bernstein, left, right);
+  const double mid = 0.5 * (box.lo + box.hi);
+  if (!(box.lo < mid && mid < box.hi)) throw Undecided{};  // no double between the ends
+  const int sm = strict_sign(left.back()), slo = strict_sign(box.bernstein.front());
+  if (sm == 0 || slo == 0) throw Undecided{};
+  if (sm == slo) {
+    box.lo = mid;
+    box.bernstein = std::move(right);
+  } else {
+    box.hi = mid;
+    box.bernstein = std::move(left);
+  }
+}
+
+/// Depth of the subdivision before giving up: boxes of width 2^-kMaxDepth.
+constexpr int kMaxDepth = 40;
+
+}  // namespace
+
+Iv to_interval(const Q& q) {
+  const double d = mpq_get_d(q.get_mp());  // truncated toward zero
+  if (!std::isfinite(d) || std::abs(d) > 1e300) throw Undecided{};
+  mpq_t back;
+  mpq_init(back);
+  mpq_set_d(back, d);
+  const bool exact = mpq_equal(back, q.get_mp()) != 0;
+  mpq_clear(back);
+  if (exact) return Iv(d);
+  return Iv(std::nextafter(d, -HUGE_VAL), std::nextafter(d, HUGE_VAL));
+}
+
+std::vector<RootBox> isolate_roots_bernstein(const std::vector<PolyT<Iv>>& polys) {
+  std::vector<RootBox> boxes;
+  struct Piece {
+    double lo, hi;
+    std::vector<Iv> b;
+    int depth;
+  };
+  for (size_t p = 0; p < polys.size(); ++p) {
+    if (polys[p].empty()) throw Undecided{};
+    std::vector<Piece> stack{{0.0, 1.0, to_bernstein(polys[p]), 0}};
+    while (!stack.empty()) {
+      Piece piece = std::move(stack.back());
+      stack.pop_back();
+      // The ends are values of the polynomial: a sign there that intervals cannot decide does
+      // not improve by subdividing.
+      if (strict_sign(piece.b.front()) == 0 || strict_sign(piece.b.back()) == 0) throw Undecided{};
+      const int v = variations(piece.b);
+      if (v == 0) continue;
+      if (v == 1) {
+        boxes.push_back({piece.lo, piece.hi, static_cast<int>(p), std::move(piece.b)});
+        continue;
+      }
+      if (piece.depth >= kMaxDepth) throw Undecided{};
+      std::vector<Iv> left, right;
+      halve(piece.b, left, right);
+      const double mid = 0.5 * (piece.lo + piece.hi);
+      stack.push_back({mid, piece.hi, std::move(right), piece.depth + 1});
+      stack.push_back({piece.lo, mid, std::move(left), piece.depth + 1});
+    }
+  }
+  // Disjoint boxes: narrow overlapping neighbours (roots of different polynomials; one
+  // polynomial's boxes are disjoint by construction) until they separate.
+  auto by_lo = [](const RootBox& a, const RootBox& b) { return a.lo < b.lo; };
+  for (int round = 0;; ++round) {
+    std::sort(boxes.begin(), boxes.end(), by_lo);
+    bool overlap = false;
+    for (size_t i = 0; i + 1 < boxes.size(); ++i) {
+      if (boxes[i].hi <= boxes[i + 1].lo) continue;
+      overlap = true;
+      if (boxes[i].hi - boxes[i].lo >= boxes[i + 1].hi - boxes[i + 1].lo) narrow(boxes[i]);
+      else narrow(boxes[i + 1]);
+    }
+    if (!overlap) break;
+    if (round > 4 * kMaxDepth) throw Undecided{};
+  }
+  return boxes;
+}
+
+StepFilter::StepFilter(const Frame& f) : edges_(f.edges) {
+  // Every condition is invariant under translating the object's frame (MATH.md): centring on a
+  // vertex keeps the intervals as narrow as the polygon's size, wherever the scene sits.
+  const QPoint& o = f.vertices[0];
+  for (const QPoint& v : f.vertices) vertices_.push_back({to_interval(v[0] - o[0]), to_interval(v[1] - o[1])});
+  radius_ = to_interval(f.radius);
+  const size_t n = vertices_.size();
+  std::array<P2T<Iv>, 3> a, b;
+  for (int i = 0; i < 3; ++i) {
+    a[i] = vertices_[edges_[i]];
+    b[i] = vertices_[(edges_[i] + 1) % n];
+  }
+  CGAL::Protect_FPU_rounding<true> upward;
+  numbers_ = cage_numbers<Iv>(a, b, radius_, f.sigma);
+  for (int i = 0; i < 3; ++i) unit_normals_[i] = {numbers_.N[i].x / numbers_.len[i], numbers_.N[i].y / numbers_.len[i]};
+}
+
+FilterOutcome StepFilter::certify_step(const std::array<QPoint, 3>& q, int k, const QPoint& to, bool start_known,
+                                       MotionResult* out) const {
+  try {
+    // Likewise the discs: centred on disc 0, exactly, before rounding to intervals.
+    std::array<P2T<Iv>, 3> qi;
+    for (int i = 0; i < 3; ++i) qi[i] = {to_interval(q[i][0] - q[0][0]), to_interval(q[i][1] - q[0][1])};
+    const P2T<Iv> step{to_interval(to[0] - q[k][0]), to_interval(to[1] - q[k][1])};
+    CGAL::Protect_FPU_rounding<true> upward;
+    const FamilyT<Iv> fam = family<Iv>(numbers_, qi, k, step);
+    const std::vector<CandidateT<Iv>> cands = candidates<Iv>(fam);
+    std::vector<PolyT<Iv>> polys;
+    for (const auto& c : cands) polys.push_back(c.poly);
+    const std::vector<RootBox> boxes = isolate_roots_bernstein(polys);
+    // The points: s = 0 (unless decided), a sample in each cell between roots, s = 1.
+    std::vector<double> points;
+    if (!start_known) points.push_back(0.0);
+    double prev = 0.0;
+    for (const RootBox& b : boxes) {
+      points.push_back(0.5 * (prev + b.lo));
+      prev = b.hi;
+    }
+    points.push_back(0.5 * (prev + 1.0));
+    points.push_back(1.0);
+    const FamilyApprox approx = approximate<Iv>(fam);
+    MotionResult r;
+    r.cells = static_cast<int>(points.size());
+    for (double s : points) {
+      const Evaluation e = evaluate<Iv>(fam, Iv(s), approx, s);
+      if (e.slack_sign < 0 || e.margin_sign < 0) return FilterOutcome::Refuted;
+      r.min_slack = std::min(r.min_slack, e.slack);
+      r.min_margin = std::min(r.min_margin, e.margin);
+      // The interval arrangement of the contact segments must agree where it decides.
+      std::array<P2T<Iv>, 3> at = qi;
+      at[k] = {qi[k].x + Iv(s) * step.x, qi[k].y + Iv(s) * step.y};
+      const std::optional<bool> checked =
+          cross_check_interval(vertices_, edges_, unit_normals_, radius_, fam, at, Iv(s), e.arc_centre);
+      r.cross_checked = r.cross_checked || checked.value_or(false);
+    }
+    *out = r;
+    return FilterOutcome::Certified;
+  } catch (const Undecided&) {
+    return FilterOutcome::Undecided;
+  } catch (const CGAL::Uncertain_conversion_exception&) {
+    return FilterOutcome::Undecided;
+  }
+}
+
+}  // namespace ics::certify::exact

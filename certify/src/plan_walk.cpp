@@ -1,0 +1,179 @@
+// The walk over a plan: approach steps, the start, then each caged step through the filter and,
+// when it cannot decide, the exact path; pose warnings along the way.
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "approach_check.hpp"
+#include "exact_step.hpp"
+#include "ics/certify/certify.hpp"
+#include "ics/io/error.hpp"
+#include "interval_filter.hpp"
+#include "mpfi_interval.hpp"
+
+namespace ics::certify {
+using namespace exact;
+
+const char* to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Certified: return "certified";
+    case Verdict::Critical: return "critical";
+    case Verdict::Refuted: return "refuted";
+  }
+  return "?";
+}
+
+const char* to_string(DecidedBy d) { return d == DecidedBy::Filter ? "filter" : "exact"; }
+
+namespace {
+Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+}  // namespace
+
+Report certify_plan(const io::PlanSpec& plan, const std::function<void(size_t, size_t)>& progress) {
+  CertifyOptions options;
+  options.progress = progress;
+  return certify_plan(plan, options);
+}
+
+Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
+  const auto& progress = options.progress;
+  Report rep;
+  rep.exact_only = options.exact_only;
+  const Frame f = make_frame(plan.scene);
+  const std::optional<StepFilter> filter = options.exact_only ? std::nullopt : std::optional<StepFilter>(StepFilter(f));
+  std::array<QPoint, 3> q = disc_centres(plan.scene);
+  const Pose3 nominal = pose_of(plan.scene.object_pose);
+  size_t i = 0;
+  // Approach steps: the moving disc keeps clear of the object at its nominal pose.
+  for (; i < plan.steps.size() && plan.steps[i].approach; ++i) {
+    const auto& st = plan.steps[i];
+    StepReport sr;
+    sr.index = static_cast<int>(i);
+    sr.approach = true;
+    const QPoint to{rational(st.to[0].text), rational(st.to[1].text)};
+    double dist = 0;
+    const int clear = approach_clearance(f, q[st.disc], to, nominal, &dist);
+    sr.min_margin = dist - f.radius.doubleValue();
+    if (clear <= 0) {
+      sr.verdict = Verdict::Refuted;
+      Witness w;
+      w.kind = clear < 0 ? "collision" : "undecided-collision";
+      w.amount = -sr.min_margin;
+      w.s = 1;
+      collision_witness(f, q[st.disc], to, nominal, w);
+      const double ax = q[st.disc][0].doubleValue(), ay = q[st.disc][1].doubleValue();
+      w.disc_x = ax + w.s * (to[0].doubleValue() - ax);
+      w.disc_y = ay + w.s * (to[1].doubleValue() - ay);
+      sr.witness = w;
+    }
+    q[st.disc] = to;
+    rep.steps.push_back(sr);
+    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    rep.verdict = worse(rep.verdict, sr.verdict);
+  }
+  const bool had_approach = i > 0;
+  // The start: the nominal pose lies in the cage, which is an ICS region.
+  {
+    std::array<P2, 3> qe;
+    for (int d = 0; d < 3; ++d) qe[d] = expr(q[d]);
+    const Family fam = family(f, qe, -1, {Ex(0), Ex(0)});
+    const Evaluation e = evaluate(fam, Ex(0));
+    Witness w;
+    bool inside = true;
+    double worst_gap = INFINITY;
+    for (int d = 0; d < 3; ++d) {
+      double g = 0;
+      const int sg = pose_gap_sign(f, q[d], d, nominal, &g);
+      worst_gap = std::min(worst_gap, g);
+      if (sg < 0) inside = false;  // 0: touching, the pose is on the cage's boundary: inside
+      if (sg == 2) rep.start = worse(rep.start, Verdict::Critical);
+    }
+    if (e.slack_sign < 0 || e.margin_sign < 0 || !inside) {
+      if (!had_approach)
+        throw io::InputError("steps", "the plan does not start caged and has no approach steps (" +
+                                          std::string(e.slack_sign < 0 ? "the discs overlap the object"
+                                                      : !inside    ? "the object is not between the discs"
+                                                                   : "the discs' slice is not an ICS region") +
+                                          ")");
+      rep.start = Verdict::Refuted;
+      w.kind = e.slack_sign < 0 ? "empty-slice" : !inside ? "not-in-cage" : "crossing";
+      w.amount = e.slack_sign < 0 ? -e.slack : !inside ? -worst_gap : -e.margin;
+      rep.start_witness = w;
+    } else if (e.margin_sign == 0) {
+      rep.start = worse(rep.start, Verdict::Critical);
+    }
+    rep.verdict = worse(rep.verdict, rep.start);
+    if (rep.start == Verdict::Refuted && !rep.first_failure) rep.first_failure = static_cast<int>(i);
+  }
+  // Caged steps.
+  struct PoseGap {
+    bool valid = false;
+    Pose3 pose;
+    QPoint disc;
+    bool outside = false;
+    double bound = 0;
+  };
+  std::array<PoseGap, 3> pose_gaps;
+  // Whether the configuration a step starts in was decided (and not refuted) already: then its
+  // s = 0 is not evaluated again.
+  bool end_decided = rep.start != Verdict::Refuted;
+  for (; i < plan.steps.size(); ++i) {
+    const auto& st = plan.steps[i];
+    StepReport sr;
+    sr.index = static_cast<int>(i);
+    const QPoint to{rational(st.to[0].text), rational(st.to[1].text)};
+    MotionResult m;
+    // The filter first; the exact path when it cannot decide (or found a violation, which the
+    // exact path decides again and describes).
+    const FilterOutcome fo =
+        filter ? filter->certify_step(q, st.disc, to, end_decided, &m) : FilterOutcome::Undecided;
+    if (fo == FilterOutcome::Certified) {
+      sr.decided_by = DecidedBy::Filter;
+      ++rep.filtered_steps;
+    } else {
+      m = certify_motion(f, q, st.disc, to, end_decided);
+      sr.filter_fallback = filter.has_value();
+      ++rep.exact_steps;
+      if (filter) ++rep.filter_fallbacks;
+    }
+    end_decided = m.verdict != Verdict::Refuted;
+    sr.verdict = m.verdict;
+    sr.min_margin = m.min_margin;
+    sr.min_slack = m.min_slack;
+    sr.witness = m.witness;
+    sr.cells = m.cells;
+    sr.cross_checked = m.cross_checked;
+    q[st.disc] = to;
+    if (st.object_pose) {
+      // The recorded pose against the exact slice after the step: outside (decided exactly, a
+      // warning) and a rigorous bound on how far.
+      double outside = 0;
+      const Pose3 p = pose_of(*st.object_pose);
+      for (int d = 0; d < 3; ++d) {
+        // Once per distinct pose and disc position: a cycle moves one disc at a time and keeps
+        // the pose, so most of these repeat the previous step's.
+        PoseGap& cached = pose_gaps[d];
+        if (!(cached.valid && cached.pose.x == p.x && cached.pose.y == p.y && cached.pose.theta == p.theta &&
+              cached.disc == q[d])) {
+          double approx = 0;
+          cached.outside = pose_gap_sign(f, q[d], d, p, &approx) < 0;
+          Mpfi::precision() = 128;
+          cached.bound = -pose_gap(f, q[d], d, p).lower();
+          Mpfi::precision() = 64;
+          cached = {true, p, q[d], cached.outside, cached.bound};
+        }
+        if (cached.outside) sr.pose_outside = true;
+        outside = std::max(outside, cached.bound);
+      }
+      sr.pose_outside_bound = std::max(0.0, outside);
+      if (sr.pose_outside) rep.pose_warnings.push_back(sr.index);
+    }
+    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    rep.verdict = worse(rep.verdict, sr.verdict);
+    rep.steps.push_back(sr);
+    if (progress) progress(i + 1, plan.steps.size());
+  }
+  return rep;
+}
+
+}  // namespace ics::certify

@@ -1,0 +1,39 @@
+// Certifies a plan on both paths (interval filter first, and --exact-only) and requires the same
+// verdicts and witnesses step by step: the exact path is the filter's reference.
+#pragma once
+
+#include <catch2/catch.hpp>
+
+#include "ics/certify/certify.hpp"
+
+namespace ics::testing {
+
+inline certify::Report certify_both(const io::PlanSpec& plan) {
+  const certify::Report filtered = certify::certify_plan(plan);
+  certify::CertifyOptions exact_only;
+  exact_only.exact_only = true;
+  const certify::Report exact = certify::certify_plan(plan, exact_only);
+  REQUIRE(exact.filtered_steps == 0);
+  REQUIRE(filtered.verdict == exact.verdict);
+  REQUIRE(filtered.start == exact.start);
+  REQUIRE(filtered.first_failure == exact.first_failure);
+  REQUIRE(filtered.steps.size() == exact.steps.size());
+  for (size_t i = 0; i < exact.steps.size(); ++i) {
+    INFO("step " << i << " decided by " << certify::to_string(filtered.steps[i].decided_by));
+    const certify::StepReport &a = filtered.steps[i], &b = exact.steps[i];
+    REQUIRE(a.verdict == b.verdict);
+    // The filter only ever certifies; everything else comes from the exact path on both runs.
+    if (a.decided_by == certify::DecidedBy::Filter) REQUIRE(a.verdict == certify::Verdict::Certified);
+    REQUIRE(a.witness.has_value() == b.witness.has_value());
+    if (a.witness) {
+      CHECK(a.witness->kind == b.witness->kind);
+      CHECK(a.witness->s == b.witness->s);
+      CHECK(a.witness->i == b.witness->i);
+      CHECK(a.witness->j == b.witness->j);
+      CHECK(a.witness->end == b.witness->end);
+    }
+  }
+  return filtered;
+}
+
+}  // namespace ics::testing
