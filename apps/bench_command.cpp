@@ -132,9 +132,33 @@ bool fp_safe(const io::PlanSpec& p, double tol_rel) {
   return r.status == k::MaxIcsStatus::Ok && r.max_ics >= len;
 }
 
+/// How the filtered certifier did against the exact-only one over a run: steps the filter
+/// decided, steps it handed on, and verdicts that differed (each one a bug).
+struct FilterTally {
+  int steps = 0, filtered = 0, fallbacks = 0, differs = 0;
+  json to_json() const {
+    return {{"caged_steps", steps}, {"filtered", filtered}, {"fallbacks", fallbacks},
+            {"fallback_rate", steps ? double(fallbacks) / steps : 0.0}, {"filtered_vs_exact_only_differs", differs}};
+  }
+};
+FilterTally* g_filter = nullptr;  ///< where exact_safe counts (set per section)
+int g_filter_differs = 0;
+
+/// The exact verdict of a one-step plan, by the exact path (the reference), with the filtered
+/// certifier run beside it and compared.
 bool exact_safe(const io::PlanSpec& p) {
   try {
-    return ce::certify_plan(p).verdict != ce::Verdict::Refuted;
+    ce::CertifyOptions exact_only;
+    exact_only.exact_only = true;
+    const ce::Report exact = ce::certify_plan(p, exact_only);
+    const ce::Report filtered = ce::certify_plan(p);
+    if (g_filter) {
+      g_filter->steps += filtered.filtered_steps + filtered.exact_steps;
+      g_filter->filtered += filtered.filtered_steps;
+      g_filter->fallbacks += filtered.filter_fallbacks;
+      if (filtered.verdict != exact.verdict) ++g_filter->differs, ++g_filter_differs;
+    }
+    return exact.verdict != ce::Verdict::Refuted;
   } catch (const io::InputError&) {
     return false;  // not caged at the start: not safe
   }
@@ -273,7 +297,9 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   }
   json j;
   // 1. Speed.
-  std::vector<double> fp_ns, exact_ms, fp_step_us, exact_step_ms;
+  std::vector<double> fp_ns, exact_ms, fp_step_us, exact_step_ms, filtered_step_us;
+  ce::CertifyOptions exact_only;
+  exact_only.exact_only = true;
   for (size_t i = 0; i < pool.size(); ++i) {
     const Instance& in = pool[i];
     auto t = Clock::now();
@@ -286,9 +312,12 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
     t = Clock::now();
     for (int r = 0; r < reps; ++r) sink += fp_safe(p, 1e-9);
     fp_step_us.push_back(1e6 * since(t) / reps);
+    t = Clock::now();
+    for (int r = 0; r < 20; ++r) (void)ce::certify_plan(p);
+    filtered_step_us.push_back(1e6 * since(t) / 20);
     if (i < (quick ? 20u : 60u)) {
       t = Clock::now();
-      (void)ce::certify_plan(p);
+      (void)ce::certify_plan(p, exact_only);
       exact_step_ms.push_back(1e3 * since(t));
       t = Clock::now();
       (void)ce::exact_max_ics_towards(spec_of(in), in.k, point_of(in.scene.discs[in.k] + in.dir.normalized()), 30);
@@ -300,6 +329,8 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   j["fp_step_us_median"] = median(fp_step_us);
   j["exact_step_ms_median"] = median(exact_step_ms);
   j["exact_over_fp_ratio"] = median(exact_step_ms) * 1e3 / median(fp_step_us);
+  j["filtered_step_us_median"] = median(filtered_step_us);
+  j["filtered_over_fp_ratio"] = median(filtered_step_us) / median(fp_step_us);
   // Growth with the polygon's size and with the number of plan steps.
   json growth = json::array();
   std::map<std::string, std::vector<std::pair<double, double>>> size_series;
@@ -314,7 +345,7 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
       f.push_back(1e9 * since(t) / 100);
       const double m = k::max_ics(in.scene, in.k, in.dir).max_ics;
       t = Clock::now();
-      (void)ce::certify_plan(one_step(in, point_of(in.scene.discs[in.k] + 0.5 * m * in.dir.normalized())));
+      (void)ce::certify_plan(one_step(in, point_of(in.scene.discs[in.k] + 0.5 * m * in.dir.normalized())), exact_only);
       e.push_back(1e3 * since(t));
     }
     growth.push_back({{"vertices", n}, {"fp_maxics_ns", median(f)}, {"exact_step_ms", median(e)}});
@@ -330,16 +361,22 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
       io::PlanSpec p = full;
       p.steps.resize(std::min(n, p.steps.size()));
       auto t = Clock::now();
-      (void)ce::certify_plan(p);
+      (void)ce::certify_plan(p, exact_only);
       const double exact = 1e3 * since(t);
       t = Clock::now();
+      (void)ce::certify_plan(p);
+      const double filtered = 1e3 * since(t);
+      t = Clock::now();
       (void)fp_plan_verdict(p);
-      steps_growth.push_back({{"steps", p.steps.size()}, {"exact_ms", exact}, {"fp_ms", 1e3 * since(t)}});
+      steps_growth.push_back(
+          {{"steps", p.steps.size()}, {"exact_ms", exact}, {"filtered_ms", filtered}, {"fp_ms", 1e3 * since(t)}});
     }
   }
   j["growth_with_steps"] = steps_growth;
   // 2. Agreement on random instances: steps ending within +-2% of the floating-point MaxICS.
   Tally random_tally;
+  FilterTally random_filter;
+  g_filter = &random_filter;
   const int random_n = quick ? 400 : 10000;
   std::uniform_real_distribution<double> E(-0.02, 0.02);
   for (int i = 0; i < random_n; ++i) {
@@ -350,6 +387,7 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   }
   j["instances"] = random_tally.n;
   j["random"] = random_tally.to_json();
+  j["random"]["filter"] = random_filter.to_json();
   // Near-degenerate families, for k = 3 .. 20.
   json families = json::object();
   std::map<std::string, std::vector<std::pair<double, double>>> rate_series;
@@ -361,6 +399,8 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
     json rows = json::array();
     for (int kexp = 3; kexp <= 20; kexp += quick ? 3 : 1) {
       Tally t;
+      FilterTally ft;
+      g_filter = &ft;
       int skipped = 0;
       std::string why;
       for (int c = 0; c < copies; ++c) {
@@ -372,6 +412,7 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
         }
       }
       json row = t.to_json();
+      row["filter"] = ft.to_json();
       if (skipped) row["skipped"] = skipped, row["skip_reason"] = why;
       row["k"] = kexp;
       rows.push_back(row);
@@ -393,7 +434,9 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
       disagreements += r["fp_disagreements_with_tolerance"].get<int>();
       false_safe += r["fp_false_safe"].get<int>();
     }
+  g_filter = nullptr;
   j["fp_disagreements"] = disagreements;
+  j["filter_disagreements"] = g_filter_differs;
   j["fp_false_safe"] = false_safe;
   // 3. Peer: OMPL escape search on the paper's grasp (r = 0.02) opened along each disc's normal.
   ompl_seed(7);
@@ -444,17 +487,23 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
        << "| floating-point step check | " << j["fp_step_us_median"].get<double>() << " us |\n"
        << "| exact step certification | " << j["exact_step_ms_median"].get<double>() << " ms |\n"
        << "| exact / fp (step) | " << j["exact_over_fp_ratio"].get<double>() << " |\n"
+       << "| filtered step certification | " << j["filtered_step_us_median"].get<double>() << " us |\n"
+       << "| filtered / fp (step) | " << j["filtered_over_fp_ratio"].get<double>() << " |\n"
        << "| OMPL decide one configuration | " << j["peer"]["ompl_decide_ms_median"].get<double>() << " ms |\n"
        << "| OMPL MaxICS by bisection: relative error | " << j["peer"]["ompl_maxics_rel_error_median"].get<double>() << " |\n\n"
        << "Random steps within 2% of MaxICS: " << random_tally.n << " instances, " << random_tally.differs_tol
        << " disagreements (tolerance 1e-9), " << random_tally.differs_zero << " (zero tolerance), "
-       << random_tally.false_safe << " called safe by floating point but refuted exactly.\n\n"
-       << "| family | k | instances | fp differs (tol) | fp differs (0) | fp false safe | exact wrong |\n|---|---|---|---|---|---|---|\n";
+       << random_tally.false_safe << " called safe by floating point but refuted exactly; the interval filter "
+       << "decided " << random_filter.filtered << " of " << random_filter.steps << " caged steps ("
+       << random_filter.fallbacks << " fallbacks to the exact path).\n\n"
+       << "| family | k | instances | fp differs (tol) | fp differs (0) | fp false safe | exact wrong | filter fallbacks |\n"
+       << "|---|---|---|---|---|---|---|---|\n";
     for (const auto& [name, rows] : families.items())
       for (const auto& r : rows)
         md << "| " << name << " | " << r["k"] << " | " << r["instances"] << " | " << r["fp_disagreements_with_tolerance"]
            << " | " << r["fp_disagreements_zero_tolerance"] << " | " << r["fp_false_safe"] << " | "
-           << r["exact_wrong_by_construction"] << " |\n";
+           << r["exact_wrong_by_construction"] << " | " << r["filter"]["fallbacks"] << " of "
+           << r["filter"]["caged_steps"] << " |\n";
     md << "\n![time](time-vs-vertices.svg)\n\n![disagreement](disagreement-vs-k.svg)\n";
     files.add(out_dir + "/benchmarks.md", md.str());
     files.add(out_dir + "/bench.json", j.dump(2) + "\n");
@@ -471,6 +520,14 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
                 disagreements, false_safe);
     std::printf("peer (OMPL RRTConnect): decide %.1f ms, MaxICS relative error %.3g\n",
                 j["peer"]["ompl_decide_ms_median"].get<double>(), j["peer"]["ompl_maxics_rel_error_median"].get<double>());
+    std::printf("filter: step %.1f us (%.1f x fp); random steps: %d fallbacks of %d caged steps\n",
+                j["filtered_step_us_median"].get<double>(), j["filtered_over_fp_ratio"].get<double>(),
+                random_filter.fallbacks, random_filter.steps);
+  }
+  if (g_filter_differs > 0) {
+    std::fprintf(stderr, "ics: internal error: the filtered certifier and --exact-only differ on %d instance(s)\n",
+                 g_filter_differs);
+    return 4;
   }
   return 0;
 }

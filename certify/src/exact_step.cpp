@@ -51,8 +51,8 @@ Cells make_cells(const std::vector<Candidate>& cands, const Q& a, const Q& b, bo
   return c;
 }
 
-Witness crossing_witness(const Frame& f, const Evaluation& e, const Family& fam, const Q& s, const QPoint& from,
-                         const QPoint& to) {
+Witness crossing_witness(const Frame& f, const Evaluation& e, const std::array<Condition, 12>& conditions, const Q& s,
+                         const QPoint& from, const QPoint& to) {
   Witness w;
   w.s = s.doubleValue();
   w.disc_x = (Ex(from[0]) + Ex(s) * (Ex(to[0]) - Ex(from[0]))).doubleValue();
@@ -65,7 +65,7 @@ Witness crossing_witness(const Frame& f, const Evaluation& e, const Family& fam,
   }
   w.kind = "crossing";
   w.theta = e.worst_theta;
-  const Condition& c = fam.condition[e.worst];
+  const Condition& c = conditions[e.worst];
   w.i = c.i, w.j = c.j, w.end = c.end;
   w.vertex = static_cast<int>((f.edges[c.i] + c.end) % f.vertices.size());
   w.amount = -e.margin;
@@ -127,7 +127,7 @@ MotionResult certify_motion(const Frame& f, const std::array<QPoint, 3>& q, int 
     r.cross_checked = cross_check(f, fam, q, k, step, s, e) || r.cross_checked;
     if (v == Verdict::Refuted) {
       r.verdict = v;
-      r.witness = crossing_witness(f, e, fam, s, q[k], to);
+      r.witness = crossing_witness(f, e, fam.condition, s, q[k], to);
       return r;
     }
     r.verdict = worse(r.verdict, v);

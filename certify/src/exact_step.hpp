@@ -21,9 +21,10 @@ struct Cells {
 
 Cells make_cells(const std::vector<Candidate>& cands, const Q& a, const Q& b, bool include_b);
 
-/// The witness of a failure at s of a step from `from` to `to` (e: the evaluation there).
-Witness crossing_witness(const Frame& f, const Evaluation& e, const Family& fam, const Q& s, const QPoint& from,
-                         const QPoint& to);
+/// The witness of a failure at s of a step from `from` to `to` (e: the evaluation there, on
+/// either path; `conditions` name its margins).
+Witness crossing_witness(const Frame& f, const Evaluation& e, const std::array<Condition, 12>& conditions, const Q& s,
+                         const QPoint& from, const QPoint& to);
 
 /// What keeps the configuration from being a cage, in the kernel's words (validate_scene,
 /// max_ics), decided exactly; empty when it is one. The discs alone decide (for fixed centres the

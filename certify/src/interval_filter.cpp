@@ -155,8 +155,11 @@ StepFilter::StepFilter(const Frame& f) : edges_(f.edges) {
   for (int i = 0; i < 3; ++i) unit_normals_[i] = {numbers_.N[i].x / numbers_.len[i], numbers_.N[i].y / numbers_.len[i]};
 }
 
-FilterOutcome StepFilter::certify_step(const std::array<QPoint, 3>& q, int k, const QPoint& to, bool start_known,
-                                       MotionResult* out) const {
+FilterOutcome StepFilter::certify_step(const Frame& f, const std::array<QPoint, 3>& q, int k, const QPoint& to,
+                                       bool start_known, MotionResult* out) const {
+  MotionResult r;
+  std::optional<std::pair<Evaluation, double>> failure;
+  std::array<Condition, 12> conditions;
   try {
     // Likewise the discs: centred on disc 0, exactly, before rounding to intervals.
     std::array<P2T<Iv>, 3> qi;
@@ -179,13 +182,16 @@ FilterOutcome StepFilter::certify_step(const std::array<QPoint, 3>& q, int k, co
     points.push_back(0.5 * (prev + 1.0));
     points.push_back(1.0);
     const FamilyApprox approx = approximate<Iv>(fam);
-    MotionResult r;
+    conditions = fam.condition;
     r.cells = static_cast<int>(points.size());
     for (double s : points) {
       const Evaluation e = evaluate<Iv>(fam, Iv(s), approx, s);
-      if (e.slack_sign < 0 || e.margin_sign < 0) return FilterOutcome::Refuted;
       r.min_slack = std::min(r.min_slack, e.slack);
-      r.min_margin = std::min(r.min_margin, e.margin);
+      if (e.slack_sign >= 0) r.min_margin = std::min(r.min_margin, e.margin);
+      if (e.slack_sign < 0 || e.margin_sign < 0) {
+        failure = std::make_pair(e, s);
+        break;
+      }
       // The interval arrangement of the contact segments must agree where it decides.
       std::array<P2T<Iv>, 3> at = qi;
       at[k] = {qi[k].x + Iv(s) * step.x, qi[k].y + Iv(s) * step.y};
@@ -193,13 +199,18 @@ FilterOutcome StepFilter::certify_step(const std::array<QPoint, 3>& q, int k, co
           cross_check_interval(vertices_, edges_, unit_normals_, radius_, fam, at, Iv(s), e.arc_centre);
       r.cross_checked = r.cross_checked || checked.value_or(false);
     }
-    *out = r;
-    return FilterOutcome::Certified;
   } catch (const Undecided&) {
     return FilterOutcome::Undecided;
   } catch (const CGAL::Uncertain_conversion_exception&) {
     return FilterOutcome::Undecided;
   }
+  // Back in round-to-nearest: the witness is built with exact numbers at the (exact) sample.
+  if (failure) {
+    r.verdict = Verdict::Refuted;
+    r.witness = crossing_witness(f, failure->first, conditions, Q(failure->second), q[k], to);
+  }
+  *out = r;
+  return failure ? FilterOutcome::Refuted : FilterOutcome::Certified;
 }
 
 }  // namespace ics::certify::exact

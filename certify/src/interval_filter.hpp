@@ -31,11 +31,13 @@ struct RootBox {
 /// Call inside a CGAL::Protect_FPU_rounding scope.
 std::vector<RootBox> isolate_roots_bernstein(const std::vector<PolyT<Iv>>& polys);
 
-/// What the filter made of a step.
+/// What the filter made of a step. Certified and Refuted are final (every sign that decided them
+/// is an interval that excludes zero); a zero is never the filter's to decide, so `critical`
+/// always comes from the exact path.
 enum class FilterOutcome {
-  Certified,  ///< every sign decided by intervals: the verdict is final
+  Certified,  ///< caged with positive margin at every instant
+  Refuted,    ///< not caged at a sample of the motion (the witness says where)
   Undecided,  ///< some interval contains zero: the exact path decides
-  Refuted,    ///< a decided violation: the exact path decides again and writes the witness
 };
 
 /// The frame in intervals (translated to the polygon's first vertex, which changes no
@@ -44,10 +46,10 @@ class StepFilter {
  public:
   explicit StepFilter(const Frame& f);
   /// Disc k moves from q[k] to `to` (start_known: s = 0 was decided by the previous step).
-  /// On Certified, *out holds the step's report (min margin and slack as approximations, cells,
-  /// whether the interval arrangement cross-check ran and agreed).
-  FilterOutcome certify_step(const std::array<QPoint, 3>& q, int k, const QPoint& to, bool start_known,
-                             MotionResult* out) const;
+  /// Unless Undecided, *out holds the step's report (min margin and slack as approximations,
+  /// cells, whether the interval arrangement cross-check ran and agreed, the witness).
+  FilterOutcome certify_step(const Frame& f, const std::array<QPoint, 3>& q, int k, const QPoint& to,
+                             bool start_known, MotionResult* out) const;
 
  private:
   CageNumbers<Iv> numbers_;

@@ -123,11 +123,10 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
     sr.index = static_cast<int>(i);
     const QPoint to{rational(st.to[0].text), rational(st.to[1].text)};
     MotionResult m;
-    // The filter first; the exact path when it cannot decide (or found a violation, which the
-    // exact path decides again and describes).
+    // The filter first; the exact path when it cannot decide.
     const FilterOutcome fo =
-        filter ? filter->certify_step(q, st.disc, to, end_decided, &m) : FilterOutcome::Undecided;
-    if (fo == FilterOutcome::Certified) {
+        filter ? filter->certify_step(f, q, st.disc, to, end_decided, &m) : FilterOutcome::Undecided;
+    if (fo != FilterOutcome::Undecided) {
       sr.decided_by = DecidedBy::Filter;
       ++rep.filtered_steps;
     } else {

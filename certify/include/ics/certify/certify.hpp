@@ -38,8 +38,8 @@ struct Witness {
 
 /// The stage of the certifier that decided a step.
 enum class DecidedBy {
-  Filter,  ///< certified intervals decided every sign (a `certified` verdict)
-  Exact,   ///< exact arithmetic (every `critical` and `refuted` verdict, and approach steps)
+  Filter,  ///< certified intervals decided every sign (`certified` or `refuted`, never `critical`)
+  Exact,   ///< exact arithmetic (every `critical` verdict, undecided steps, approach steps)
 };
 const char* to_string(DecidedBy d);
 
@@ -60,10 +60,10 @@ struct StepReport {
   bool pose_outside = false;
   int cells = 0;  ///< cells of the motion parameter examined
   bool cross_checked = false;  ///< the arrangement test of the segments agreed at the samples
-  /// Which stage decided the step: the interval filter (only ever `certified`) or the exact path.
+  /// Which stage decided the step: the interval filter (`certified` or `refuted`) or the exact
+  /// path (every `critical`, and whatever the filter could not decide).
   DecidedBy decided_by = DecidedBy::Exact;
-  /// The filter ran and could not decide (an interval contained zero), or found a violation
-  /// that the exact path then decided and described.
+  /// The filter ran and could not decide (an interval contained zero).
   bool filter_fallback = false;
 };
 
