@@ -44,18 +44,57 @@ const io::PlanSpec& one_step_plan(size_t* index_out = nullptr) {
 }
 }  // namespace
 
-static void BM_CertifyDemoPlanExact(benchmark::State& state) {
-  const io::PlanSpec& p = demo_plan();
-  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p).verdict);
-  state.counters["steps"] = static_cast<double>(p.steps.size());
+/// A long plan: the demo scene carried 400 diameters and turned 40 rad (3114 moves).
+const io::PlanSpec& long_plan() {
+  static const io::PlanSpec p = [] {
+    const planner::PlanResult r = planner::plan_manipulation(planner::paper_demo_scene(0.05), {400, 0, 40}, {});
+    if (r.status != planner::Status::Solved) throw std::logic_error("the long plan did not solve");
+    return io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(r.plan))));
+  }();
+  return p;
 }
-BENCHMARK(BM_CertifyDemoPlanExact)->Unit(benchmark::kMillisecond);
 
-static void BM_CertifyOneStepExact(benchmark::State& state) {
-  const io::PlanSpec& p = one_step_plan();
-  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p).verdict);
+certify::CertifyOptions path_options(bool exact_only) {
+  certify::CertifyOptions o;
+  o.exact_only = exact_only;
+  return o;
 }
-BENCHMARK(BM_CertifyOneStepExact)->Unit(benchmark::kMillisecond);
+
+/// Arg 0: the interval filter first (the default); arg 1: --exact-only.
+static void BM_CertifyDemoPlan(benchmark::State& state) {
+  const io::PlanSpec& p = demo_plan();
+  const certify::CertifyOptions o = path_options(state.range(0) == 1);
+  certify::Report r;
+  for (auto _ : state) benchmark::DoNotOptimize((r = certify::certify_plan(p, o)).verdict);
+  state.counters["steps"] = static_cast<double>(p.steps.size());
+  state.counters["filtered"] = r.filtered_steps;
+  state.SetLabel(state.range(0) == 1 ? "exact-only" : "filtered");
+}
+BENCHMARK(BM_CertifyDemoPlan)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifyOneStep(benchmark::State& state) {
+  const io::PlanSpec& p = one_step_plan();
+  const certify::CertifyOptions o = path_options(state.range(0) == 1);
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p, o).verdict);
+  state.SetLabel(state.range(0) == 1 ? "exact-only" : "filtered");
+}
+BENCHMARK(BM_CertifyOneStep)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
+/// The cost of one more caged step in a plan: the long plan's time over its steps (the start
+/// and the frame are paid once).
+static void BM_CertifyLongPlan(benchmark::State& state) {
+  const io::PlanSpec& p = long_plan();
+  const certify::CertifyOptions o = path_options(state.range(0) == 1);
+  certify::Report r;
+  for (auto _ : state) benchmark::DoNotOptimize((r = certify::certify_plan(p, o)).verdict);
+  state.counters["steps"] = static_cast<double>(p.steps.size());
+  state.counters["filtered"] = r.filtered_steps;
+  state.counters["per_step"] = benchmark::Counter(static_cast<double>(p.steps.size()),
+                                                  benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.SetLabel(state.range(0) == 1 ? "exact-only" : "filtered");
+}
+BENCHMARK(BM_CertifyLongPlan)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK(BM_CertifyLongPlan)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 static void BM_CheckOneStepFp(benchmark::State& state) {
   const io::PlanSpec& p = one_step_plan();

@@ -10,9 +10,11 @@ namespace ics::certify::exact {
 namespace {
 
 Q pow10(int e) {
-  Q r(1);
-  const Q ten(10);
-  for (int i = 0; i < std::abs(e); ++i) r = r * ten;
+  mpz_t z;
+  mpz_init(z);
+  mpz_ui_pow_ui(z, 10, static_cast<unsigned long>(std::abs(e)));
+  const Q r{CORE::BigInt(z)};
+  mpz_clear(z);
   return e >= 0 ? r : Q(1) / r;
 }
 

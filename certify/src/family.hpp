@@ -4,6 +4,8 @@
 #include <array>
 #include <vector>
 
+#include <boost/container/small_vector.hpp>
+
 #include "number_traits.hpp"
 
 namespace ics::certify::exact {
@@ -82,15 +84,16 @@ struct Evaluation {
   double margin = 0.0;     ///< that margin as a length (approximate)
   int worst = -1;
   double worst_theta = 0.0;
-  double arc_centre = 0.0, arc_half_width = 0.0;  ///< approximate, for samples and reports
+  double arc_centre = 0.0;  ///< the feasible arc's centre (approximate; 0 for the full circle)
 };
 /// sd: s as a double, for the approximations.
 template <class NT>
 Evaluation evaluate(const FamilyT<NT>& fam, const NT& s, const FamilyApprox& approx, double sd);
 
-/// Polynomials in s (ascending coefficients).
+/// Polynomials in s (ascending coefficients). The candidates have degree <= 4: their
+/// coefficients live inline, without a heap allocation per polynomial.
 template <class NT>
-using PolyT = std::vector<NT>;
+using PolyT = boost::container::small_vector<NT, 5>;
 
 /// The candidate polynomials whose roots split the motion into cells where the verdict is
 /// constant: slice topology (max or min of psi zero), interior tangency of each margin, and

@@ -171,11 +171,9 @@ Evaluation evaluate(const FamilyT<NT>& fam, const NT& s, const FamilyApprox& ap,
   const int full = sign_of(ps.c0 - A);
   if (sign_of(A2) == 0 || full >= 0) {
     e.arc = Evaluation::Full;
-    e.arc_half_width = 3.14159265358979323846;
   } else {
     e.arc = e.slack_sign == 0 ? Evaluation::Point : Evaluation::Proper;
     e.arc_centre = std::atan2(csd, ccd);
-    e.arc_half_width = e.arc == Evaluation::Point || !(ad > 0) ? 0.0 : std::acos(std::clamp(-c0d / ad, -1.0, 1.0));
   }
   // The arc's ends are the roots of psi: (cos, sin) = (-c0 (cc, cs) -+ (cs, -cc) sqrt(Z)) / A2 with
   // Z = A2 - c0^2 >= 0. A margin h at an end is (X +- Y sqrt(Z)) / A2 with
@@ -184,13 +182,15 @@ Evaluation evaluate(const FamilyT<NT>& fam, const NT& s, const FamilyApprox& ap,
   const double zd = std::sqrt(std::max(0.0, a2d - c0d * c0d));
   e.margin_sign = 1;
   e.margin = INFINITY;
+  double worst_ty = 0.0, worst_tx = 1.0;
   for (int c = 0; c < 12; ++c) {
     const HT<NT> m = hat(fam.margin[c], s);
     const auto& a = ap.margin[c];
     const double mc0 = a[0] + sd * a[3], mcc = a[1] + sd * a[4], mcs = a[2] + sd * a[5];
     struct Value {
       int sign;
-      double approx, theta;
+      double approx;
+      double ty, tx;  ///< the orientation as atan2(ty, tx), taken only for the worst value
     };
     std::array<Value, 3> values;
     int nv = 0;
@@ -201,8 +201,8 @@ Evaluation evaluate(const FamilyT<NT>& fam, const NT& s, const FamilyApprox& ap,
       for (int end : {-1, 1}) {
         if (e.arc == Evaluation::Point && end == 1) break;
         const int sg = e.arc == Evaluation::Point ? sign_of(X) * sign_of(A2) : sign_plus_root(X, end > 0 ? Y : NT(-Y), Z);
-        const double th = std::atan2((-c0d * csd + end * ccd * zd) / a2d, (-c0d * ccd - end * csd * zd) / a2d);
-        values[nv++] = {sg, (xd + end * yd * zd) / a2d, th};
+        values[nv++] = {sg, (xd + end * yd * zd) / a2d, (-c0d * csd + end * ccd * zd) / a2d,
+                        (-c0d * ccd - end * csd * zd) / a2d};
       }
     }
     const NT amp2 = m.cc * m.cc + m.cs * m.cs;
@@ -212,10 +212,10 @@ Evaluation evaluate(const FamilyT<NT>& fam, const NT& s, const FamilyApprox& ap,
       const bool inside = e.arc == Evaluation::Full || sign_of(ps.c0 * amp - (ps.cc * m.cc + ps.cs * m.cs)) >= 0;
       if (inside) {
         const NT v = m.c0 - amp;
-        values[nv++] = {sign_of(v), mc0 - std::sqrt(mcc * mcc + mcs * mcs), std::atan2(-mcs, -mcc)};
+        values[nv++] = {sign_of(v), mc0 - std::sqrt(mcc * mcc + mcs * mcs), -mcs, -mcc};
       }
     } else if (e.arc == Evaluation::Full) {
-      values[nv++] = {sign_of(m.c0), mc0, 0.0};
+      values[nv++] = {sign_of(m.c0), mc0, 0.0, 1.0};
     }
     for (int i = 0; i < nv; ++i) {
       const Value& v = values[i];
@@ -224,10 +224,11 @@ Evaluation evaluate(const FamilyT<NT>& fam, const NT& s, const FamilyApprox& ap,
         e.margin_sign = std::min(e.margin_sign, v.sign);
         e.margin = len;
         e.worst = c;
-        e.worst_theta = v.theta;
+        worst_ty = v.ty, worst_tx = v.tx;
       }
     }
   }
+  if (e.worst >= 0) e.worst_theta = std::atan2(worst_ty, worst_tx);
   return e;
 }
 

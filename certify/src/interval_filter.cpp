@@ -15,10 +15,10 @@ namespace {
 int strict_sign(const Iv& x) { return x.inf() > 0 ? 1 : x.sup() < 0 ? -1 : 0; }
 
 /// Sign variations of the coefficients, or -1 when one of them has no decided sign.
-int variations(const std::vector<Iv>& b) {
+int variations(const Bernstein& p) {
   int v = 0, last = 0;
-  for (const Iv& x : b) {
-    const int s = strict_sign(x);
+  for (int i = 0; i <= p.n; ++i) {
+    const int s = strict_sign(p.b[i]);
     if (s == 0) return -1;
     if (last != 0 && s != last) ++v;
     last = s;
@@ -28,37 +28,41 @@ int variations(const std::vector<Iv>& b) {
 
 /// Bernstein coefficients on [0, 1] of a polynomial in the power basis:
 /// b_k = sum_{i <= k} C(k, i) / C(n, i) a_i.
-std::vector<Iv> to_bernstein(const PolyT<Iv>& a) {
+Bernstein to_bernstein(const PolyT<Iv>& a) {
   const int n = static_cast<int>(a.size()) - 1;
+  if (n > 8) throw Undecided{};
   auto binom = [](int m, int k) {
     double r = 1;
     for (int i = 1; i <= k; ++i) r = r * (m - k + i) / i;  // exact for the small degrees here
     return r;
   };
-  std::vector<Iv> b(n + 1, Iv(0));
-  for (int k = 0; k <= n; ++k)
-    for (int i = 0; i <= k; ++i) b[k] += Iv(binom(k, i)) / Iv(binom(n, i)) * a[i];
-  return b;
+  Bernstein out;
+  out.n = n;
+  for (int k = 0; k <= n; ++k) {
+    Iv sum(0);
+    for (int i = 0; i <= k; ++i) sum += Iv(binom(k, i)) / Iv(binom(n, i)) * a[i];
+    out.b[k] = sum;
+  }
+  return out;
 }
 
 /// de Casteljau at the midpoint: the coefficients on the left and right halves.
-void halve(const std::vector<Iv>& b, std::vector<Iv>& left, std::vector<Iv>& right) {
-  const size_t n = b.size() - 1;
-  std::vector<Iv> t = b;
-  left.assign(n + 1, Iv(0));
-  right.assign(n + 1, Iv(0));
-  left[0] = t[0];
-  right[n] = t[n];
-  for (size_t r = 1; r <= n; ++r) {
-    for (size_t i = 0; i + r <= n; ++i) t[i] = (t[i] + t[i + 1]) * Iv(0.5);
-    left[r] = t[0];
-    right[n - r] = t[n - r];
+void halve(const Bernstein& p, Bernstein& left, Bernstein& right) {
+  const int n = p.n;
+  std::array<Iv, 9> t = p.b;
+  left.n = right.n = n;
+  left.b[0] = t[0];
+  right.b[n] = t[n];
+  for (int r = 1; r <= n; ++r) {
+    for (int i = 0; i + r <= n; ++i) t[i] = (t[i] + t[i + 1]) * Iv(0.5);
+    left.b[r] = t[0];
+    right.b[n - r] = t[n - r];
   }
 }
 
 /// Narrows a box with one simple root to the half holding it (the sign at the midpoint decides).
 void narrow(RootBox& box) {
-  std::vector<Iv> left, right;
+  Bernstein left, right;
   halve(box.bernstein, left, right);
   const double mid = 0.5 * (box.lo + box.hi);
   if (!(box.lo < mid && mid < box.hi)) throw Undecided{};  // no double between the ends
@@ -66,10 +70,10 @@ void narrow(RootBox& box) {
   if (sm == 0 || slo == 0) throw Undecided{};
   if (sm == slo) {
     box.lo = mid;
-    box.bernstein = std::move(right);
+    box.bernstein = right;
   } else {
     box.hi = mid;
-    box.bernstein = std::move(left);
+    box.bernstein = left;
   }
 }
 
@@ -94,14 +98,15 @@ std::vector<RootBox> isolate_roots_bernstein(const std::vector<PolyT<Iv>>& polys
   std::vector<RootBox> boxes;
   struct Piece {
     double lo, hi;
-    std::vector<Iv> b;
+    Bernstein b;
     int depth;
   };
+  std::vector<Piece> stack;
   for (size_t p = 0; p < polys.size(); ++p) {
     if (polys[p].empty()) throw Undecided{};
-    std::vector<Piece> stack{{0.0, 1.0, to_bernstein(polys[p]), 0}};
+    stack.push_back({0.0, 1.0, to_bernstein(polys[p]), 0});
     while (!stack.empty()) {
-      Piece piece = std::move(stack.back());
+      const Piece piece = stack.back();
       stack.pop_back();
       // The ends are values of the polynomial: a sign there that intervals cannot decide does
       // not improve by subdividing.
@@ -109,15 +114,15 @@ std::vector<RootBox> isolate_roots_bernstein(const std::vector<PolyT<Iv>>& polys
       const int v = variations(piece.b);
       if (v == 0) continue;
       if (v == 1) {
-        boxes.push_back({piece.lo, piece.hi, static_cast<int>(p), std::move(piece.b)});
+        boxes.push_back({piece.lo, piece.hi, static_cast<int>(p), piece.b});
         continue;
       }
       if (piece.depth >= kMaxDepth) throw Undecided{};
-      std::vector<Iv> left, right;
+      Bernstein left, right;
       halve(piece.b, left, right);
       const double mid = 0.5 * (piece.lo + piece.hi);
-      stack.push_back({mid, piece.hi, std::move(right), piece.depth + 1});
-      stack.push_back({piece.lo, mid, std::move(left), piece.depth + 1});
+      stack.push_back({mid, piece.hi, right, piece.depth + 1});
+      stack.push_back({piece.lo, mid, left, piece.depth + 1});
     }
   }
   // Disjoint boxes: narrow overlapping neighbours (roots of different polynomials; one
@@ -149,6 +154,11 @@ StepFilter::StepFilter(const Frame& f) : edges_(f.edges) {
   for (int i = 0; i < 3; ++i) {
     a[i] = vertices_[edges_[i]];
     b[i] = vertices_[(edges_[i] + 1) % n];
+  }
+  for (int i = 0; i < 3; ++i) {
+    const QPoint& A = f.vertices[edges_[i]];
+    const QPoint& B = f.vertices[(edges_[i] + 1) % n];
+    n_dot_a_[i] = to_interval((A[1] - B[1]) * A[0] + (B[0] - A[0]) * A[1]);
   }
   CGAL::Protect_FPU_rounding<true> upward;
   numbers_ = cage_numbers<Iv>(a, b, radius_, f.sigma);
@@ -211,6 +221,44 @@ FilterOutcome StepFilter::certify_step(const Frame& f, const std::array<QPoint, 
   }
   *out = r;
   return failure ? FilterOutcome::Refuted : FilterOutcome::Certified;
+}
+
+bool StepFilter::start_caged(const std::array<QPoint, 3>& q, const Pose3& pose) const {
+  for (int d = 0; d < 3; ++d) {
+    const std::optional<PoseGap> g = pose_gap(q[d], d, pose);
+    if (!g || g->sign < 0) return false;
+  }
+  try {
+    std::array<P2T<Iv>, 3> qi;
+    for (int i = 0; i < 3; ++i) qi[i] = {to_interval(q[i][0] - q[0][0]), to_interval(q[i][1] - q[0][1])};
+    CGAL::Protect_FPU_rounding<true> upward;
+    const FamilyT<Iv> fam = family<Iv>(numbers_, qi, -1, {Iv(0), Iv(0)});
+    const Evaluation e = evaluate<Iv>(fam, Iv(0), approximate<Iv>(fam), 0.0);
+    return e.slack_sign > 0 && e.margin_sign > 0;
+  } catch (const Undecided&) {
+    return false;
+  }
+}
+
+std::optional<StepFilter::PoseGap> StepFilter::pose_gap(const QPoint& qi, int i, const Pose3& p) const {
+  try {
+    if (!(theta_ && *theta_ == p.theta)) {
+      const Mpfi th(p.theta);
+      const Mpfi c = Mpfi::cos(th), s = Mpfi::sin(th);
+      cos_ = Iv(c.lower(), c.upper());
+      sin_ = Iv(s.lower(), s.upper());
+      theta_ = p.theta;
+    }
+    const Iv dx = to_interval(p.x - qi[0]), dy = to_interval(p.y - qi[1]);
+    CGAL::Protect_FPU_rounding<true> upward;
+    const P2T<Iv>& N = numbers_.N[i];
+    const Iv rx = cos_ * N.x - sin_ * N.y, ry = sin_ * N.x + cos_ * N.y;
+    const Iv g = (n_dot_a_[i] + rx * dx + ry * dy) / numbers_.len[i] - radius_;
+    const int sg = NumberTraits<Iv>::sign(g);
+    return PoseGap{sg, -g.inf()};
+  } catch (const Undecided&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace ics::certify::exact

@@ -8,6 +8,7 @@
 #include "cage_frame.hpp"
 #include "exact_step.hpp"
 #include "interval_numbers.hpp"
+#include "mpfi_interval.hpp"
 
 namespace ics::certify::exact {
 
@@ -17,17 +18,25 @@ Iv to_interval(const Q& q);
 
 /// A root of polynomial `poly` isolated by Bernstein subdivision on [0, 1]: exactly one root,
 /// simple, strictly inside (lo, hi); lo and hi are dyadic (exact doubles).
+/// Bernstein coefficients of a polynomial of degree n <= 8 on an interval.
+struct Bernstein {
+  std::array<Iv, 9> b;
+  int n = 0;
+  const Iv& front() const { return b[0]; }
+  const Iv& back() const { return b[n]; }
+};
 struct RootBox {
   double lo = 0, hi = 1;
   int poly = -1;
-  std::vector<Iv> bernstein;  ///< the polynomial's Bernstein coefficients on [lo, hi]
+  Bernstein bernstein;  ///< the polynomial's coefficients on [lo, hi]
 };
 
 /// Isolates the real roots in [0, 1] of polynomials with interval coefficients (ascending),
 /// in pairwise disjoint boxes sorted by lo: Descartes' rule of signs on the Bernstein
 /// coefficients (no variation: no root; one: one simple root), de Casteljau halving otherwise.
 /// Throws Undecided when the intervals cannot decide: a coefficient or a split point whose sign
-/// is unknown, a root at 0 or 1, roots too close to separate (multiple or clustered roots).
+/// is unknown, a root at 0 or 1, roots too close to separate (multiple or clustered roots), a
+/// degree above 8.
 /// Call inside a CGAL::Protect_FPU_rounding scope.
 std::vector<RootBox> isolate_roots_bernstein(const std::vector<PolyT<Iv>>& polys);
 
@@ -51,8 +60,26 @@ class StepFilter {
   FilterOutcome certify_step(const Frame& f, const std::array<QPoint, 3>& q, int k, const QPoint& to,
                              bool start_known, MotionResult* out) const;
 
+  /// Whether the discs at q cage the object with positive slack and margins and the pose lies
+  /// strictly inside the slice, decided by intervals; false when they cannot tell (or it is not
+  /// so: the exact path then decides and describes).
+  bool start_caged(const std::array<QPoint, 3>& q, const Pose3& pose) const;
+
+  /// The clearance g_i of disc i from edge i's grown line with the object at pose p (as
+  /// pose_gap): its sign (1 outside the line's far side, i.e. inside the cage; -1 past it) and a
+  /// rigorous upper bound on -g_i; nullopt when the intervals cannot decide the sign. cos and sin
+  /// of the angle are MPFI enclosures, computed once per distinct angle.
+  struct PoseGap {
+    int sign = 0;
+    double outside_bound = 0;
+  };
+  std::optional<PoseGap> pose_gap(const QPoint& qi, int i, const Pose3& p) const;
+
  private:
   CageNumbers<Iv> numbers_;
+  std::array<Iv, 3> n_dot_a_;  ///< N_i . A_i of the polygon as given (exact, then one rounding)
+  mutable std::optional<Q> theta_;
+  mutable Iv cos_, sin_;
   std::vector<P2T<Iv>> vertices_;
   std::array<P2T<Iv>, 3> unit_normals_;
   Iv radius_;

@@ -73,7 +73,9 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
   }
   const bool had_approach = i > 0;
   // The start: the nominal pose lies in the cage, which is an ICS region.
-  {
+  if (filter && filter->start_caged(q, nominal)) {
+    // Decided by intervals: caged with positive margins and the pose strictly inside.
+  } else {
     std::array<P2, 3> qe;
     for (int d = 0; d < 3; ++d) qe[d] = expr(q[d]);
     const Family fam = family(f, qe, -1, {Ex(0), Ex(0)});
@@ -154,11 +156,18 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
         PoseGap& cached = pose_gaps[d];
         if (!(cached.valid && cached.pose.x == p.x && cached.pose.y == p.y && cached.pose.theta == p.theta &&
               cached.disc == q[d])) {
-          double approx = 0;
-          cached.outside = pose_gap_sign(f, q[d], d, p, &approx) < 0;
-          Mpfi::precision() = 128;
-          cached.bound = -pose_gap(f, q[d], d, p).lower();
-          Mpfi::precision() = 64;
+          // Intervals first; MPFI at rising precision when they cannot decide.
+          const auto quick = filter ? filter->pose_gap(q[d], d, p) : std::nullopt;
+          if (quick) {
+            cached.outside = quick->sign < 0;
+            cached.bound = quick->outside_bound;
+          } else {
+            double approx = 0;
+            cached.outside = pose_gap_sign(f, q[d], d, p, &approx) < 0;
+            Mpfi::precision() = 128;
+            cached.bound = -pose_gap(f, q[d], d, p).lower();
+            Mpfi::precision() = 64;
+          }
           cached = {true, p, q[d], cached.outside, cached.bound};
         }
         if (cached.outside) sr.pose_outside = true;
