@@ -164,18 +164,20 @@ k::MaxIcsResult checked_max_ics(const k::Scene& s, int disc, const k::Vec2& dir,
   throw UsageError(r.message);
 }
 
-int run_exact_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, int digits) {
+int run_exact_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, int digits,
+                     bool exact_only) {
   const io::SceneSpec spec = io::load_scene(path);
   const size_t comma = dir_text.find(',');
   if (comma == std::string::npos || dir_text.find(',', comma + 1) != std::string::npos)
     throw UsageError("--dir: expected DX,DY, got \"" + dir_text + "\"");
   const io::Number dx = io::parse_number(dir_text.substr(0, comma), "--dir");
   const io::Number dy = io::parse_number(dir_text.substr(comma + 1), "--dir");
-  const certify::ExactMaxIcs r = certify::exact_max_ics(spec, disc, dx, dy, digits);
+  const certify::ExactMaxIcs r = certify::exact_max_ics(spec, disc, dx, dy, digits, exact_only);
   const bool immobilized = r.event == "immobilized";
   const std::string words = k::describe_event(immobilized, r.i, r.j, r.edge, r.vertex, r.event);
   if (as_json) {
-    json j{{"max_ics", r.value}, {"interval", {r.lo, r.hi}}, {"disc", disc}, {"digits", digits}, {"arithmetic", "exact"}};
+    json j{{"max_ics", r.value}, {"interval", {r.lo, r.hi}}, {"disc", disc}, {"digits", digits}, {"arithmetic", "exact"},
+           {"decided_by", certify::to_string(r.decided_by)}};
     j["event"] = {{"kind", immobilized ? "immobilized" : "crossing"}, {"source", k::canonical_source(r.event)}};
     if (r.i >= 0) {
       j["event"]["pair"] = {r.i, r.j};
@@ -314,7 +316,7 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
     std::string scene, dir, out = "curves.svg", demo_out = "demo-out";
     int disc = 0, digits = 30;
-    bool json = false, exact = false, force = false;
+    bool json = false, exact = false, force = false, exact_only = false;
     double tol = k::kDefaultOverlapTolerance, radius = 0.0;
   };
   auto o = std::make_shared<Opts>();
@@ -328,9 +330,11 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
       ->check(tolerance_check());
   mx->add_flag("--exact", o->exact, "exact arithmetic: an isolating interval of MaxICS (no tolerance)");
   mx->add_option("--digits", o->digits, "significant digits of the exact value (default 30)");
+  mx->add_flag("--exact-only", o->exact_only,
+               "with --exact: Sturm sequences over exact numbers only (no interval filter and MPFI refinement first)");
   mx->callback([o, &action] {
     action = [o] {
-      return o->exact ? run_exact_maxics(o->scene, o->disc, o->dir, o->json, o->digits)
+      return o->exact ? run_exact_maxics(o->scene, o->disc, o->dir, o->json, o->digits, o->exact_only)
                       : run_maxics(o->scene, o->disc, o->dir, o->json, o->tol);
     };
   });

@@ -115,6 +115,50 @@ static void BM_MaxIcsExact30Digits(benchmark::State& state) {
 }
 BENCHMARK(BM_MaxIcsExact30Digits)->Unit(benchmark::kMillisecond);
 
+/// Exact MaxICS on generic scenes: random rational 3..8-gons (fixed seed) held by a loosened
+/// immobilizing grasp, a disc opening at up to 0.5 rad off its normal. Arg 0: the filtered route
+/// (intervals, then MPFI); arg 1: --exact-only (Sturm over CORE::Expr). Counter: how many of the
+/// instances the filtered route decided.
+static void BM_MaxIcsExactGeneric(benchmark::State& state) {
+  struct Instance {
+    io::SceneSpec spec;
+    int k;
+    io::Number dx, dy;
+  };
+  static const std::vector<Instance> instances = [] {
+    std::vector<Instance> out;
+    std::mt19937 rng(81);
+    std::uniform_real_distribution<double> U(-1, 1);
+    for (int t = 0; out.size() < 8 && t < 200; ++t) {
+      kernel::Scene s;
+      s.polygon = oracle::random_convex_polygon(rng, 3 + t % 6);
+      s.object_pose = {0, 0, 0};
+      if (!oracle::random_immobilizing_grasp(rng, s, 0.0)) continue;
+      const int k = 1 + static_cast<int>(rng() % 2);
+      s.discs[0] -= 1e-3 * kernel::inward_normal(s.polygon, s.contact_edges[0]);
+      const kernel::Vec2 dir = kernel::rotate(0.5 * U(rng), -kernel::inward_normal(s.polygon, s.contact_edges[k]));
+      const io::SceneSpec spec = io::from_kernel(s);
+      if (kernel::max_ics(io::to_kernel(spec), k, dir).status != kernel::MaxIcsStatus::Ok) continue;
+      out.push_back({spec, k, {io::format_double(dir.x()), dir.x()}, {io::format_double(dir.y()), dir.y()}});
+    }
+    return out;
+  }();
+  const bool exact_only = state.range(0) == 1;
+  size_t i = state.range(1) < 0 ? 0 : static_cast<size_t>(state.range(1));
+  const size_t stride = state.range(1) < 0 ? 1 : 0;
+  int filtered = 0, n = 0;
+  for (auto _ : state) {
+    const Instance& in = instances[i % instances.size()];
+    i += stride;
+    const certify::ExactMaxIcs m = certify::exact_max_ics(in.spec, in.k, in.dx, in.dy, 30, exact_only);
+    filtered += m.decided_by == certify::DecidedBy::Filter;
+    ++n;
+  }
+  state.counters["filtered_share"] = n ? double(filtered) / n : 0.0;
+  state.SetLabel(exact_only ? "exact-only" : "filtered");
+}
+BENCHMARK(BM_MaxIcsExactGeneric)->Args({0, -1})->Args({1, -1})->Unit(benchmark::kMillisecond);
+
 static void BM_MaxIcsFpSameInstance(benchmark::State& state) {
   const io::PlanSpec& p = one_step_plan();
   const kernel::Scene s = io::to_kernel(p.scene);

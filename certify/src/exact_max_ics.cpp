@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "exact_step.hpp"
+#include "interval_filter.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "mpfi_interval.hpp"
@@ -11,26 +12,103 @@ namespace ics::certify {
 using namespace exact;
 
 namespace {
-ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, const Q& vy, int digits);
+ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, const Q& vy, int digits, bool exact_only);
+
+/// The filtered route: the interval filter finds the first event and isolates its root; MPFI
+/// at a precision for `digits` refines it by bisection, every sign decided by an interval that
+/// excludes zero. nullopt whenever a step cannot decide: the exact route then runs.
+std::optional<ExactMaxIcs> filtered_max_ics(const Frame& f, const std::array<QPoint, 3>& q, int k, const Q& vx,
+                                            const Q& vy, int digits) {
+  const StepFilter filter(f);
+  if (!filter.cage_holds(q)) return std::nullopt;
+  double extent = 0;
+  for (const auto& v : f.vertices)
+    for (const auto& w : f.vertices)
+      extent = std::max(extent, std::max(std::abs((v[0] - w[0]).doubleValue()), std::abs((v[1] - w[1]).doubleValue())));
+  const std::optional<StepFilter::FirstEvent> ev = filter.first_event(q, k, vx, vy, extent);
+  if (!ev) return std::nullopt;
+  struct Precision {  // restores the thread's MPFI precision however this returns
+    mpfr_prec_t saved = Mpfi::precision();
+    ~Precision() { Mpfi::precision() = saved; }
+  } keep;
+  Mpfi::precision() = 64 + 4 * static_cast<mpfr_prec_t>(digits);  // 4 bits per digit, and a margin
+  try {
+    const size_t n = f.vertices.size();
+    std::array<P2T<Mpfi>, 3> a, b, qm;
+    auto m = [](const QPoint& p) { return P2T<Mpfi>{Mpfi(p[0]), Mpfi(p[1])}; };
+    for (int i = 0; i < 3; ++i) {
+      a[i] = m(f.vertices[f.edges[i]]);
+      b[i] = m(f.vertices[(f.edges[i] + 1) % n]);
+      qm[i] = m(q[i]);
+    }
+    const CageNumbers<Mpfi> numbers = cage_numbers<Mpfi>(a, b, Mpfi(f.radius), f.sigma);
+    const Mpfi norm = Mpfi::sqrt(Mpfi(vx * vx + vy * vy));
+    const FamilyT<Mpfi> fam = family<Mpfi>(numbers, qm, k, {Mpfi(vx) / norm, Mpfi(vy) / norm});
+    const std::vector<CandidateT<Mpfi>> cands = candidates<Mpfi>(fam);
+    const CandidateT<Mpfi>& c = cands.at(ev->candidate);
+    auto sign_at = [&](const Q& s) {
+      const Mpfi x(s);
+      Mpfi v(0);
+      for (size_t i = c.poly.size(); i-- > 0;) v = v * x + c.poly[i];
+      return NumberTraits<Mpfi>::sign(v);
+    };
+    Q lo(ev->lo), hi(ev->hi);  // the doubles exactly
+    const int slo = sign_at(lo), shi = sign_at(hi);
+    if (slo == shi || lo < Q(0)) return std::nullopt;
+    // As the exact route: relative width 10^-(digits + 2), then until both ends round alike.
+    Q rel(1);
+    for (int d = 0; d < digits + 2; ++d) rel = rel / Q(10);
+    for (int it = 0;; ++it) {
+      if (it > 20 * digits + 2000) return std::nullopt;
+      if (hi - lo <= rel * lo) {
+        if (rounded_decimal(lo, digits) == rounded_decimal(hi, digits)) break;
+        rel = rel / Q(1000);
+      }
+      const Q mid = (lo + hi) / Q(2);
+      (sign_at(mid) == slo ? lo : hi) = mid;
+    }
+    ExactMaxIcs out;
+    out.lo = decimal_down(lo, digits + 3);
+    out.hi = decimal_up(hi, digits + 3);
+    out.value = rounded_decimal(lo, digits);
+    out.value_double = ((lo + hi) / Q(2)).doubleValue();
+    out.event = ev->empty ? "immobilized" : c.kind;
+    if (c.condition >= 0) {
+      const Condition& cd = fam.condition[c.condition];
+      out.i = cd.i, out.j = cd.j, out.end = cd.end;
+      out.edge = f.edges[out.i];
+      out.vertex = static_cast<int>((f.edges[out.i] + out.end) % n);
+    }
+    out.decided_by = DecidedBy::Filter;
+    return out;
+  } catch (const Undecided&) {
+    return std::nullopt;
+  }
+}
 }
 
-ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits) {
-  return exact_max_ics_q(scene, k, rational(dx.text), rational(dy.text), digits);
+ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits,
+                          bool exact_only) {
+  return exact_max_ics_q(scene, k, rational(dx.text), rational(dy.text), digits, exact_only);
 }
 
-ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits) {
+ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits,
+                                  bool exact_only) {
   if (k < 0 || k > 2) throw io::InputError("--disc", "disc index " + std::to_string(k) + " out of range 0..2");
   const std::array<QPoint, 3> q = disc_centres(scene);
-  return exact_max_ics_q(scene, k, rational(towards[0].text) - q[k][0], rational(towards[1].text) - q[k][1], digits);
+  return exact_max_ics_q(scene, k, rational(towards[0].text) - q[k][0], rational(towards[1].text) - q[k][1], digits, exact_only);
 }
 
 namespace {
-ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, const Q& vy, int digits) {
+ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, const Q& vy, int digits, bool exact_only) {
   if (k < 0 || k > 2) throw io::InputError("--disc", "disc index " + std::to_string(k) + " out of range 0..2");
   if (digits < 1 || digits > 1000) throw io::InputError("--digits", "must be between 1 and 1000");
   const Frame f = make_frame(scene);
   const std::array<P2, 3> qe = disc_centres_exact(f, scene);
   if (vx == Q(0) && vy == Q(0)) throw io::InputError("--dir", "direction must be a finite non-zero vector");
+  if (scene.discs && !exact_only)
+    if (std::optional<ExactMaxIcs> quick = filtered_max_ics(f, disc_centres(scene), k, vx, vy, digits))
+      return *quick;
   const Ex norm = sqrt(Ex(vx * vx + vy * vy));
   const P2 unit{Ex(vx) / norm, Ex(vy) / norm};
   const Family fam = family(f, qe, k, unit);

@@ -257,8 +257,12 @@ std::vector<CandidateT<NT>> candidates(const FamilyT<NT>& fam) {
     // only add equal roots, whose equality is expensive to prove).
     if (cd.j != (cd.i + 1) % 3) continue;
     const Poly A = lin(m.a.c0, m.b.c0), B = lin(m.a.cc, m.b.cc), C = lin(m.a.cs, m.b.cs);
-    const Poly cn = padd(pmul(C, D), pmul(A, F), -1), sn = padd(pmul(A, E), pmul(B, D), -1),
-               det = padd(pmul(B, F), pmul(C, E), -1);
+    const Poly cn = padd(pmul(C, D), pmul(A, F), -1), sn = padd(pmul(A, E), pmul(B, D), -1);
+    Poly det = padd(pmul(B, F), pmul(C, E), -1);
+    // det's s^2 coefficient is c (N_j . v)(N_k x v) - c (N_j x v)(N_k . v) = -c (N_j x N_k) |v|^2
+    // (k the moving disc, v its step): zero by structure unless the moving disc is i. Dropping it
+    // spares the exact path a zero proof and gives the filter the candidate's true degree.
+    if (fam.moving != cd.i) det.resize(2);
     out.push_back({padd(padd(pmul(cn, cn), pmul(sn, sn)), pmul(det, det), -1), c, "contact"});
   }
   return out;

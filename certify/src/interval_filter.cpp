@@ -223,11 +223,72 @@ FilterOutcome StepFilter::certify_step(const Frame& f, const std::array<QPoint, 
   return failure ? FilterOutcome::Refuted : FilterOutcome::Certified;
 }
 
+std::optional<StepFilter::FirstEvent> StepFilter::first_event(const std::array<QPoint, 3>& q, int k, const Q& vx,
+                                                             const Q& vy, double extent) const {
+  try {
+    std::array<P2T<Iv>, 3> qi;
+    for (int i = 0; i < 3; ++i) qi[i] = {to_interval(q[i][0] - q[0][0]), to_interval(q[i][1] - q[0][1])};
+    const Iv ivx = to_interval(vx), ivy = to_interval(vy), n2 = to_interval(vx * vx + vy * vy);
+    if (!(extent > 0) || !std::isfinite(extent)) return std::nullopt;
+    CGAL::Protect_FPU_rounding<true> upward;
+    const Iv norm = CGAL::sqrt(n2);
+    const FamilyT<Iv> fam = family<Iv>(numbers_, qi, k, {ivx / norm, ivy / norm});
+    const std::vector<CandidateT<Iv>> cands = candidates<Iv>(fam);
+    // Every real root lies below the Cauchy bound 1 + max |a_i / a_n| (an upper bound here).
+    double bound = 2;
+    for (const auto& c : cands) {
+      // Leading coefficients that are the point 0 are zero (structurally: products with exact
+      // zeros); any other interval containing 0 is not ours to decide.
+      size_t n = c.poly.size();
+      while (n > 1 && c.poly[n - 1].inf() == 0 && c.poly[n - 1].sup() == 0) --n;
+      const Iv& top = c.poly[n - 1];
+      NumberTraits<Iv>::sign(top);
+      for (size_t i = 0; i + 1 < n; ++i) bound = std::max(bound, 1.0 + (CGAL::abs(c.poly[i]) / CGAL::abs(top)).sup());
+    }
+    if (!std::isfinite(bound)) return std::nullopt;
+    const FamilyApprox approx = approximate<Iv>(fam);
+    // Windows [0, W], W a power of two from an eighth of the extent, quadrupled up to the bound.
+    double W = std::exp2(std::ceil(std::log2(extent / 8)));
+    for (;; W *= 4) {
+      std::vector<PolyT<Iv>> polys;
+      for (const auto& c : cands) {
+        PolyT<Iv> p = c.poly;
+        double w = 1;
+        for (auto& a : p) a = a * Iv(w), w *= W;  // powers of two: exact
+        polys.push_back(p);
+      }
+      const std::vector<RootBox> boxes = isolate_roots_bernstein(polys);
+      double prev = 0.0;
+      for (size_t b = 0; b <= boxes.size(); ++b) {
+        const double next = b < boxes.size() ? boxes[b].lo : 1.0;
+        const double t = b == 0 ? 0.5 * next : 0.5 * (prev + next);
+        const double sample = W * t;
+        const Evaluation e = evaluate<Iv>(fam, Iv(sample), approx, sample);
+        if (e.slack_sign < 0 || e.margin_sign < 0) {
+          if (b == 0) return std::nullopt;  // the first cell holds the (caged) start
+          const RootBox& r = boxes[b - 1];
+          return FirstEvent{r.poly, W * r.lo, W * r.hi, e.slack_sign < 0};
+        }
+        if (b < boxes.size()) prev = boxes[b].hi;
+      }
+      if (W >= bound) return std::nullopt;
+    }
+  } catch (const Undecided&) {
+    return std::nullopt;
+  } catch (const CGAL::Uncertain_conversion_exception&) {
+    return std::nullopt;
+  }
+}
+
 bool StepFilter::start_caged(const std::array<QPoint, 3>& q, const Pose3& pose) const {
   for (int d = 0; d < 3; ++d) {
     const std::optional<PoseGap> g = pose_gap(q[d], d, pose);
     if (!g || g->sign < 0) return false;
   }
+  return cage_holds(q);
+}
+
+bool StepFilter::cage_holds(const std::array<QPoint, 3>& q) const {
   try {
     std::array<P2T<Iv>, 3> qi;
     for (int i = 0; i < 3; ++i) qi[i] = {to_interval(q[i][0] - q[0][0]), to_interval(q[i][1] - q[0][1])};

@@ -60,10 +60,27 @@ class StepFilter {
   FilterOutcome certify_step(const Frame& f, const std::array<QPoint, 3>& q, int k, const QPoint& to,
                              bool start_known, MotionResult* out) const;
 
+  /// The first event along disc k's motion in the direction (vx, vy) (MaxICS, in units of
+  /// length): the candidate whose root ends the cage, isolated in [lo, hi] (exact doubles) with
+  /// exactly one simple root and no other candidate's root, and whether the slice is empty just
+  /// past it (the object immobilized). nullopt when the intervals cannot decide any part, or no
+  /// event is found below the candidates' Cauchy bound. `extent`: the polygon's size (the first
+  /// search window is an eighth of it).
+  struct FirstEvent {
+    int candidate = -1;
+    double lo = 0, hi = 0;
+    bool empty = false;
+  };
+  std::optional<FirstEvent> first_event(const std::array<QPoint, 3>& q, int k, const Q& vx, const Q& vy,
+                                        double extent) const;
+
   /// Whether the discs at q cage the object with positive slack and margins and the pose lies
   /// strictly inside the slice, decided by intervals; false when they cannot tell (or it is not
   /// so: the exact path then decides and describes).
   bool start_caged(const std::array<QPoint, 3>& q, const Pose3& pose) const;
+  /// The same without the pose: the discs' slice is non-empty (max psi > 0) and an ICS region
+  /// with positive margins (what exact MaxICS needs of its start).
+  bool cage_holds(const std::array<QPoint, 3>& q) const;
 
   /// The clearance g_i of disc i from edge i's grown line with the object at pose p (as
   /// pose_gap): its sign (1 outside the line's far side, i.e. inside the cage; -1 past it) and a

@@ -18,6 +18,9 @@ class Mpfi {
   }
   Mpfi() : v_(std::make_shared<Holder>()) {}
   explicit Mpfi(const Q& q) : Mpfi() { mpfi_set_q(v_->v, q.get_mp()); }
+  explicit Mpfi(int i) : Mpfi() { mpfi_set_si(v_->v, i); }
+  explicit Mpfi(double d) : Mpfi() { mpfi_set_d(v_->v, d); }
+  friend Mpfi operator-(const Mpfi& a) { Mpfi r; mpfi_neg(r.v_->v, a.v_->v); return r; }
   friend Mpfi operator+(const Mpfi& a, const Mpfi& b) { Mpfi r; mpfi_add(r.v_->v, a.v_->v, b.v_->v); return r; }
   friend Mpfi operator-(const Mpfi& a, const Mpfi& b) { Mpfi r; mpfi_sub(r.v_->v, a.v_->v, b.v_->v); return r; }
   friend Mpfi operator*(const Mpfi& a, const Mpfi& b) { Mpfi r; mpfi_mul(r.v_->v, a.v_->v, b.v_->v); return r; }
@@ -51,6 +54,20 @@ class Mpfi {
     ~Holder() { mpfi_clear(v); }
   };
   std::shared_ptr<Holder> v_;
+};
+
+/// MPFI as a number type of the cage algebra (family_mpfi.cpp): high-precision signs for
+/// refining a root that the interval filter isolated. Like Interval_nt, a sign containing zero
+/// is not decided (Undecided).
+template <>
+struct NumberTraits<Mpfi> {
+  static int sign(const Mpfi& x) {
+    const int s = x.sign();
+    if (s == 0) throw Undecided{};
+    return s;
+  }
+  static Mpfi sqrt(const Mpfi& x) { return Mpfi::sqrt(x); }
+  static double to_double(const Mpfi& x) { return x.mid(); }
 };
 
 /// Runs `f` at rising precision until it returns a decided sign (or 16384 bits: 0).

@@ -179,7 +179,7 @@ TEST_CASE("exact mutations of a planner plan: past MaxICS refuted, short of it c
 TEST_CASE("exact MaxICS agrees with floating point on random rational grasps", "[certify][property]") {
   std::mt19937 rng(81);
   std::uniform_real_distribution<double> U(-1, 1);
-  int checked = 0;
+  int checked = 0, filtered = 0;
   for (int t = 0; t < 12; ++t) {
     kernel::Scene s;
     s.polygon = oracle::random_convex_polygon(rng, 3 + t % 6);
@@ -198,9 +198,20 @@ TEST_CASE("exact MaxICS agrees with floating point on random rational grasps", "
     const auto dx = io::Number{io::format_double(dir.x()), dir.x()}, dy = io::Number{io::format_double(dir.y()), dir.y()};
     const certify::ExactMaxIcs ex = certify::exact_max_ics(spec, k, dx, dy, 30);
     CHECK(ex.value_double == Approx(fp.max_ics).epsilon(1e-9));
+    // The filtered route (intervals, then MPFI) and the exact route (Sturm over CORE::Expr)
+    // give the same correctly rounded digits and name the same event.
+    const certify::ExactMaxIcs ref = certify::exact_max_ics(spec, k, dx, dy, 30, /*exact_only=*/true);
+    CHECK(ref.decided_by == certify::DecidedBy::Exact);
+    CHECK(ex.value == ref.value);
+    CHECK(ex.event == ref.event);
+    CHECK(ex.i == ref.i);
+    CHECK(ex.j == ref.j);
+    CHECK(ex.end == ref.end);
+    filtered += ex.decided_by == certify::DecidedBy::Filter;
     ++checked;
   }
   CHECK(checked >= 8);
+  CHECK(filtered >= checked / 2);
 }
 
 TEST_CASE("regression: a violation strictly inside a step is found (a root isolated as all of (0, 1))", "[certify]") {

@@ -106,8 +106,13 @@ struct ExactMaxIcs {
   int i = -1, j = -1, end = -1;
   int edge = -1, vertex = -1;  ///< edge of disc i and the vertex at its end `end`
   double value_double = 0.0;
+  /// Filter: the interval filter isolated the event and MPFI refined it (every sign an interval
+  /// excluding zero); Exact: Sturm sequences over exact numbers (whenever the filter cannot).
+  DecidedBy decided_by = DecidedBy::Exact;
 };
-ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits);
+/// exact_only: skip the filtered route (the reference it is tested against).
+ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits,
+                          bool exact_only = false);
 
 /// One exactly decided degeneracy of an input: what it is, where, and what it means.
 struct Degeneracy {
@@ -123,7 +128,8 @@ std::vector<Degeneracy> explain_scene(const io::SceneSpec& scene);
 std::vector<Degeneracy> explain_plan(const io::PlanSpec& plan);
 
 /// Exact MaxICS of disc k along the direction from its position to `towards`.
-ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits);
+ExactMaxIcs exact_max_ics_towards(const io::SceneSpec& scene, int k, const io::Point& towards, int digits,
+                                  bool exact_only = false);
 
 /// The point from + (distance * factor + offset) * (to - from) / |to - from|, computed exactly
 /// and written as decimals with `digits` significant digits (for exact mutations of plans:
