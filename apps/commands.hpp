@@ -41,6 +41,7 @@ nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bo
 void add_planner_commands(CLI::App& app, std::function<int()>& action);
 void add_certify_commands(CLI::App& app, std::function<int()>& action);
 void add_bench_command(CLI::App& app, std::function<int()>& action);
+void add_view_command(CLI::App& app, std::function<int()>& action);
 /// The plan's verdict from the floating-point kernel (with its tolerance).
 std::string fp_plan_verdict(const io::PlanSpec& plan);
 

@@ -146,49 +146,4 @@ std::string plan_stages_svg(const Plan& plan, int first, int last, const std::st
   return out.str();
 }
 
-std::string plan_animation_html(const Plan& plan, const std::string& title) {
-  double x0, x1, y0, y1;
-  extent(plan, x0, x1, y0, y1);
-  std::ostringstream js;
-  js.precision(10);
-  js << "const poly=[";
-  for (const auto& v : plan.start.polygon) js << "[" << v.x() << "," << v.y() << "],";
-  js << "];\nconst r=" << plan.start.disc_radius << ";\nconst frames=[";
-  for (int n = 0; n <= static_cast<int>(plan.steps.size()); ++n) {
-    const k::Scene s = state_after(plan, n);
-    js << "{d:[";
-    for (const auto& d : s.discs) js << "[" << d.x() << "," << d.y() << "],";
-    js << "],p:[" << s.object_pose.x << "," << s.object_pose.y << "," << s.object_pose.theta << "],l:\""
-       << (n == 0 ? std::string("start") : plan.steps[n - 1].label) << "\"},\n";
-  }
-  js << "];\nconst box=[" << x0 << "," << x1 << "," << y0 << "," << y1 << "];\n";
-  std::ostringstream h;
-  h << R"(<!DOCTYPE html><html><head><meta charset="utf-8"><title>)" << title << R"(</title>
-<style>body{font-family:sans-serif;margin:16px}svg{border:1px solid #ccc;background:#fff}</style></head><body>
-<h3>)" << title << R"(</h3><div><button id="play">play</button> <button id="step">step</button>
-<span id="label"></span></div><svg id="view" width="800" height="600"></svg>
-<script>
-)" << js.str() << R"(
-const W=800,H=600,s=Math.min(W/(box[1]-box[0]),H/(box[3]-box[2]));
-const X=x=>(x-box[0])*s, Y=y=>H-(y-box[2])*s, col=["#d62728","#2ca02c","#1f77b4"];
-const view=document.getElementById("view"); let t=0, playing=false;
-function lerp(a,b,u){return a+(b-a)*u}
-function draw(){
-  const i=Math.min(Math.floor(t),frames.length-1), j=Math.min(i+1,frames.length-1), u=t-i;
-  const A=frames[i],B=frames[j]; const p=[0,1,2].map(c=>lerp(A.p[c],B.p[c],u));
-  let pts=poly.map(v=>{const c=Math.cos(p[2]),n=Math.sin(p[2]);return X(c*v[0]-n*v[1]+p[0])+","+Y(n*v[0]+c*v[1]+p[1])}).join(" ");
-  let g='<polygon points="'+pts+'" style="fill:#f2e6c9;stroke:#8a6d3b;stroke-width:1.5"/>';
-  for(let k=0;k<3;k++){const x=lerp(A.d[k][0],B.d[k][0],u),y=lerp(A.d[k][1],B.d[k][1],u);
-    g+='<circle cx="'+X(x)+'" cy="'+Y(y)+'" r="'+Math.max(3,r*s)+'" style="fill:'+col[k]+';fill-opacity:0.5;stroke:'+col[k]+'"/>';}
-  view.innerHTML=g; document.getElementById("label").textContent="step "+i+" of "+(frames.length-1)+": "+B.l;
-}
-function tick(){ if(!playing) return; t+=0.02; if(t>=frames.length-1){t=frames.length-1;playing=false} draw(); requestAnimationFrame(tick); }
-document.getElementById("play").onclick=()=>{ if(t>=frames.length-1) t=0; playing=!playing; tick(); };
-document.getElementById("step").onclick=()=>{ playing=false; t=Math.min(Math.floor(t)+1,frames.length-1); draw(); };
-draw();
-</script></body></html>
-)";
-  return h.str();
-}
-
 }  // namespace ics::apps

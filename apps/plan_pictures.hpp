@@ -15,7 +15,5 @@ std::string plan_snapshots_svg(const planner::PlanResult& result, const std::str
 std::string plan_picture(const io::PlanSpec& plan, const std::string& caption);
 /// Panels of the configurations after steps [first, last] (Fig. 9), with the moving disc's path.
 std::string plan_stages_svg(const planner::Plan& plan, int first, int last, const std::string& caption);
-/// A self-contained HTML page that animates every step of the plan.
-std::string plan_animation_html(const planner::Plan& plan, const std::string& title);
 
 }  // namespace ics::apps

@@ -13,6 +13,7 @@
 #include "ics/io/plan_io.hpp"
 #include "ics/io/scene_io.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "ics/view/viewer.hpp"
 #include "plan_pictures.hpp"
 
 namespace ics::apps {
@@ -103,9 +104,10 @@ pl::PlanResult in_world(const pl::PlanResult& local, const io::PlanSpec& written
   return r;
 }
 
-/// Queues the plan's pictures (Figs. 8 and 9) and its animation in folder `dir`.
+/// Queues the plan's pictures (Figs. 8 and 9) and its viewer in folder `dir` (the viewer's steps
+/// coloured by `report` when the plan was certified).
 void add_pictures(Outputs& out, const pl::PlanResult& local, const io::PlanSpec& written, const std::string& dir,
-                  const std::string& title) {
+                  const std::string& title, const certify::Report* report) {
   const pl::PlanResult r = in_world(local, written);
   out.add(dir + "/configurations.svg", plan_snapshots_svg(r, title + ": immobilized configurations (Fig. 8)"));
   const auto tr = first_cycle(r.plan, "translate");
@@ -114,7 +116,9 @@ void add_pictures(Outputs& out, const pl::PlanResult& local, const io::PlanSpec&
   const auto rot = first_cycle(r.plan, "rotate");
   if (rot.first >= 0)
     out.add(dir + "/rotation-cycle.svg", plan_stages_svg(r.plan, rot.first, rot.second, "One rotation cycle (Fig. 9 e-i)"));
-  out.add(dir + "/animation.html", plan_animation_html(r.plan, title));
+  out.add(dir + "/viewer.html",
+          view::plan_viewer_html(written, report ? std::optional<view::VerdictInfo>(view::verdict_info(*report)) : std::nullopt,
+                                 title));
 }
 
 pl::PlanResult timed_plan(const io::SceneSpec& s, const std::array<io::Number, 3>& goal, const pl::Options& o,
@@ -237,7 +241,8 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   if (out == "-" && as_json) throw UsageError("-o: the plan and the --json report cannot both go to standard output");
   Outputs files(force, {path});
   files.add(out, w.text);
-  if (!svg_dir.empty()) add_pictures(files, r, io::parse_plan(io::parse_json(w.text)), svg_dir, path);
+  if (!svg_dir.empty())
+    add_pictures(files, r, io::parse_plan(io::parse_json(w.text)), svg_dir, path, check ? &w.report : nullptr);
   files.write();
   if (out == "-") {
     // The plan is on standard output: the summary goes to standard error.
@@ -276,6 +281,7 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
   pl::PlanResult chosen_result;
   double chosen_seconds = 0;
   std::string chosen_text;
+  certify::Report chosen_report;
   for (pl::Method m : {pl::Method::Paper, pl::Method::Direct}) {
     pl::Options o;
     o.method = m;
@@ -294,11 +300,11 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
     methods[pl::to_string(m)]["certify_seconds"] = w.certify_seconds;
     methods[pl::to_string(m)]["exact_verdict"] = certify::to_string(w.report.verdict);
     methods[pl::to_string(m)]["fp_verdict"] = fp_plan_verdict(io::parse_plan(io::parse_json(w.text)));
-    if (m == chosen) chosen_result = r, chosen_seconds = seconds, chosen_text = w.text;
+    if (m == chosen) chosen_result = r, chosen_seconds = seconds, chosen_text = w.text, chosen_report = w.report;
   }
   const std::string plan_path = out_dir + "/plan.json";
   files.add(plan_path, chosen_text);
-  add_pictures(files, chosen_result, io::parse_plan(io::parse_json(chosen_text)), out_dir, "Paper demo");
+  add_pictures(files, chosen_result, io::parse_plan(io::parse_json(chosen_text)), out_dir, "Paper demo", &chosen_report);
   files.write();
   json j = plan_summary(chosen_result, chosen, chosen_seconds);
   j["plan"] = plan_path;
@@ -325,7 +331,7 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
               methods["direct"]["exact_verdict"].get<std::string>().c_str());
   std::printf("  %-34s %-10s %-10s %-10s\n", "verdict, floating point", "-", methods["paper"]["fp_verdict"].get<std::string>().c_str(),
               methods["direct"]["fp_verdict"].get<std::string>().c_str());
-  std::printf("wrote %s (method %s; both methods' plans as plan-paper.json, plan-direct.json), configurations.svg, translation-cycle.svg, rotation-cycle.svg, animation.html,\n"
+  std::printf("wrote %s (method %s; both methods' plans as plan-paper.json, plan-direct.json), configurations.svg, translation-cycle.svg, rotation-cycle.svg, viewer.html,\n"
               "      grasp.svg and curves.svg in %s\n",
               plan_path.c_str(), pl::to_string(chosen), out_dir.c_str());
   return 0;
@@ -353,7 +359,7 @@ void add_planner_commands(CLI::App& app, std::function<int()>& action) {
   pn->add_option("scene", o->scene, "scene file: discs immobilizing the object, or home positions")->required();
   pn->add_option("--goal", o->goal, "goal pose X,Y,THETA (radians)")->required();
   pn->add_option("-o,--output", o->out, "plan file to write (- for standard output)")->required();
-  pn->add_option("--svg-dir", o->svg_dir, "also write pictures and an animation into this folder");
+  pn->add_option("--svg-dir", o->svg_dir, "also write pictures and the plan viewer (viewer.html) into this folder");
   pn->add_option("--method", o->method, "paper or direct (default direct)");
   pn->add_flag("--force", o->force, "replace an existing plan file and pictures");
   pn->add_flag("--json", o->json, "print one JSON object");

@@ -36,3 +36,6 @@ add_test(NAME cli_output_safety COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/out
          ${CMAKE_SOURCE_DIR}/data)
 add_test(NAME cli_bench_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench.sh $<TARGET_FILE:ics>)
 set_tests_properties(cli_bench_quick PROPERTIES TIMEOUT 300)
+add_test(NAME cli_viewer_in_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer.sh $<TARGET_FILE:ics>
+         ${CMAKE_SOURCE_DIR}/data)
+set_tests_properties(cli_viewer_in_chromium PROPERTIES TIMEOUT 600)

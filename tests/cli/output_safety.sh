@@ -24,10 +24,10 @@ ok 'refuses curves "$scene" --disc 0 --dir 0,-1 --svg "$tmp/c.svg" && grep -q ke
 echo keep > "$tmp/plan.json"
 ok 'refuses plan "$scene" --goal 0.1,0,0 -o "$tmp/plan.json" && grep -q keep "$tmp/plan.json"'
 # Every output is checked before the first is written: an existing picture stops the plan too.
-mkdir -p "$tmp/pics"; echo keep > "$tmp/pics/animation.html"
+mkdir -p "$tmp/pics"; echo keep > "$tmp/pics/viewer.html"
 ok 'refuses plan "$scene" --goal 0.1,0,0 -o "$tmp/new.json" --svg-dir "$tmp/pics" && [ ! -e "$tmp/new.json" ]'
 ok '"$ics" plan "$scene" --goal 0.1,0,0 -o "$tmp/new.json" --svg-dir "$tmp/pics" --force > /dev/null && [ -s "$tmp/new.json" ]'
-ok '! grep -q keep "$tmp/pics/animation.html"'
+ok '! grep -q keep "$tmp/pics/viewer.html"'
 # bench checks its folder before a run of a minute, not after it.
 mkdir -p "$tmp/bench"; echo keep > "$tmp/bench/bench.json"
 start=$(date +%s)
