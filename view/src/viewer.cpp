@@ -121,12 +121,13 @@ function draw() {
   g += '<polyline points="' + pts(F.slice(0, i + 1).map(q => centroid(q.pose)).concat([centroid(st.pose)])) + '" style="fill:none;stroke:#8a6d3b;stroke-width:2"/>';
   g += '<polygon points="' + pts(place(F[0].pose)) + '" style="fill:none;stroke:#777;stroke-width:1;stroke-dasharray:2,3"/>';
   g += '<polygon points="' + pts(place(F[N].pose)) + '" style="fill:none;stroke:#1a7f37;stroke-width:1.5;stroke-dasharray:7,4"/>';
+  g += '<polygon points="' + pts(place(st.pose)) + '" style="fill:#f2e6c9;stroke:#8a6d3b;stroke-width:1.5"/>';
+  // On top of the object (it usually lies inside it), translucent.
   if (document.getElementById("showSlice").checked) {
     // T(theta) holds the frame's origin; shifted by R(theta) c it holds the centroid.
     const T = slice(st.discs, st.pose[2]), c0 = centroid([0, 0, st.pose[2]]);
     if (T) g += '<polygon points="' + pts(T.map(v => [v[0] + c0[0], v[1] + c0[1]])) + '" style="fill:#6f42c1;fill-opacity:0.25;stroke:#6f42c1;stroke-width:1"/>';
   }
-  g += '<polygon points="' + pts(place(st.pose)) + '" style="fill:#f2e6c9;stroke:#8a6d3b;stroke-width:1.5"/>';
   const cp = centroid(st.pose);
   g += '<path d="M' + (X(cp[0]) - 5) + ',' + Y(cp[1]) + 'h10M' + X(cp[0]) + ',' + (Y(cp[1]) - 5) + 'v10" style="stroke:#8a6d3b"/>';
   if (i < N) {  // the move in progress or next
