@@ -268,21 +268,28 @@ std::string plot_svg(const std::string& title, const std::string& xlabel, const 
   if (!(x1 > x0)) x1 = x0 + 1;
   if (!(y1 > y0)) y1 = y0 + 1;
   const double pad = 0.08 * (y1 - y0);
-  Svg svg(760, 460, x0, x1, y0 - pad, y1 + pad, 70);
+  size_t longest = 0;
+  for (const auto& [name, pts] : series) longest = std::max(longest, name.size());
+  const double legend_width = 60 + 6.5 * static_cast<double>(longest);  // 11 px text, and the line
+  Svg svg(700 + legend_width, 460, x0, x1, y0 - pad, y1 + pad, 70, legend_width);
   const char* colours[] = {"#d62728", "#2ca02c", "#1f77b4", "#9467bd", "#ff7f0e", "#8c564b", "#17becf"};
+  const char* dashes[] = {"", ";stroke-dasharray:6,3", ";stroke-dasharray:2,2", ";stroke-dasharray:8,2,2,2"};
+  std::vector<Svg::LegendEntry> legend;
   int c = 0;
+  svg.begin_clip();
   for (const auto& [name, pts] : series) {
     std::vector<std::pair<double, double>> p;
     for (const auto& [x, y] : pts) p.emplace_back(x, logy ? std::log10(std::max(y, 1e-9)) : y);
-    const std::string col = colours[c % 7];
-    svg.polyline(p, "stroke:" + col + ";stroke-width:2");
-    for (const auto& q : p) svg.dot(q.first, q.second, 3, "fill:" + col);
-    svg.raw("<rect x=\"76\" y=\"" + std::to_string(78 + 15 * c) + "\" width=\"300\" height=\"15\" style=\"fill:white;opacity:0.8\"/>\n");
-    svg.text_px(80, 90 + 15 * c, name, "font-size:12px;fill:" + col);
+    // Colour and dash both differ between neighbours, so lines on top of each other stay apart.
+    const std::string col = colours[c % 7], style = "stroke:" + col + ";stroke-width:2" + dashes[c % 4];
+    svg.polyline(p, style);
+    for (const auto& q : p) svg.dot(q.first, q.second, 3 + (c % 3), "fill:none;stroke:" + col);
+    legend.push_back({style, name});
     ++c;
   }
-  svg.axes(xlabel, logy ? "log10 " + ylabel : ylabel, std::max(1.0, std::round((x1 - x0) / 8)),
-           std::max(1e-3, std::pow(10.0, std::floor(std::log10((y1 - y0) / 2)))));
+  svg.end_clip();
+  svg.legend(legend);
+  svg.axes(xlabel, logy ? "log10 " + ylabel : ylabel);
   svg.text_px(80, 16, title, "font-size:14px");
   return svg.str();
 }
@@ -349,8 +356,8 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
       e.push_back(1e3 * since(t));
     }
     growth.push_back({{"vertices", n}, {"fp_maxics_ns", median(f)}, {"exact_step_ms", median(e)}});
-    size_series["fp MaxICS (us)"].push_back({double(n), median(f) / 1e3});
-    size_series["exact step (ms)"].push_back({double(n), median(e)});
+    size_series["floating-point MaxICS"].push_back({double(n), median(f) / 1e3});
+    size_series["exact step (exact-only)"].push_back({double(n), 1e3 * median(e)});
   }
   j["growth_with_vertices"] = growth;
   json steps_growth = json::array();
@@ -424,8 +431,8 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   run_family("b: contact 4 10^-k from an edge end", [](const Instance&, int kexp) { return contact_near_end(kexp); }, 3, 1);
   run_family("c: edges 2 10^-k from anti-parallel", [](const Instance&, int kexp) { return near_parallel(kexp); }, 3, 1);
   run_family("d: critical curve 10^-k from tangent to the contact curve", [](const Instance&, int kexp) { return near_tangent(kexp); }, 3, 1);
-  run_family("e: shifted by 1e6", [](const Instance& in, int) { return transformed(in, 1.0, 1e6); }, 0, per_k);
-  run_family("e: scaled by 1e-6", [](const Instance& in, int) { return transformed(in, 1e-6, 0.0); }, 0, per_k);
+  run_family("e1: shifted by 1e6", [](const Instance& in, int) { return transformed(in, 1.0, 1e6); }, 0, per_k);
+  run_family("e2: scaled by 1e-6", [](const Instance& in, int) { return transformed(in, 1e-6, 0.0); }, 0, per_k);
   j["families"] = families;
   j["families_not_built"] = json::array();
   int disagreements = random_tally.differs_tol, false_safe = random_tally.false_safe;
@@ -476,7 +483,7 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   if (!out_dir.empty()) {
     Outputs files(true, {});  // checked with the user's --force before the run
     files.add(out_dir + "/time-vs-vertices.svg",
-              plot_svg("Time against polygon size", "vertices", "time", size_series, true));
+              plot_svg("Time against polygon size", "vertices", "time (us)", size_series, true));
     files.add(out_dir + "/disagreement-vs-k.svg",
               plot_svg("Floating point (tolerance 1e-9) disagreeing with exact, per family", "k", "rate", rate_series, false));
     std::ostringstream md;

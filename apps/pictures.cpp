@@ -98,7 +98,7 @@ Svg curves_picture(const k::Scene& s, int kd, const k::Vec2& dir, const k::MaxIc
   const double span = std::max(top - dmin, 1e-3 * k::diameter(s.polygon));
   const double y0 = dmin - 0.4 * span, y1 = dmin + 2.5 * span;
   const double deg = 180 / kPi;
-  Svg svg(860, 580, lo * deg, hi * deg, y0, y1, 80);
+  Svg svg(1040, 580, lo * deg, hi * deg, y0, y1, 80, 260);
   svg.begin_clip();
   auto clip = [&](double d) { return std::clamp(d, y0 - span, y1 + span); };
   // Critical curves, thin, one colour per crossing pair.
@@ -142,7 +142,9 @@ Svg curves_picture(const k::Scene& s, int kd, const k::Vec2& dir, const k::MaxIc
   }
   svg.polyline(pts, "stroke:black;stroke-width:3");
   svg.dot(theta_min * deg, dmin, 5, "fill:black");
-  svg.text(theta_min * deg, dmin, "  minimum: immobilizing", "font-size:12px");
+  // Below the dot, clear of it and of the curve (which rises on both sides).
+  svg.text_px(svg.px(theta_min * deg) + 8, svg.py(dmin) + 18, "minimum: immobilizing",
+              "font-size:12px;paint-order:stroke;stroke:white;stroke-width:4px");
   if (res.status == k::MaxIcsStatus::Ok) {
     const double d = res.max_ics;
     // The critical range of orientations at delta = MaxICS, as a horizontal segment.
@@ -153,19 +155,24 @@ Svg curves_picture(const k::Scene& s, int kd, const k::Vec2& dir, const k::MaxIc
     while (th < lo) th += 2 * kPi;
     while (th > hi) th -= 2 * kPi;
     svg.dot(th * deg, d, 6, "fill:#d62728");
-    svg.text(th * deg, d, "  critical: MaxICS = " + fmt("%.6g", d), "font-size:12px;fill:#d62728");
+    // Above the critical segment, not on it.
+    svg.text_px(svg.px(th * deg) + 8, svg.py(d) - 10, "critical: MaxICS = " + fmt("%.6g", d),
+                "font-size:12px;fill:#d62728;paint-order:stroke;stroke:white;stroke-width:4px");
   }
   svg.end_clip();
-  // Legend: one colour per crossing pair (i, j): the line of disc j crossing edge of disc i.
+  // Legend beside the plot: one colour per crossing pair (i, j), the line of disc j crossing the
+  // edge of disc i; solid for its edge end 0, dashed for end 1.
+  std::vector<Svg::LegendEntry> entries{{"stroke:black;stroke-width:3", "contact curve"},
+                                        {"fill:black", "minimum: immobilizing", true},
+                                        {"stroke:#d62728;stroke-width:2.5", "orientations at MaxICS"}};
   for (int c = 0; c < 6; ++c) {
     const auto& cond = fam.condition[2 * c];
-    const double lx = 80 + 128 * c, ly = 50;
-    svg.raw("<line x1=\"" + std::to_string(lx) + "\" y1=\"" + std::to_string(ly) + "\" x2=\"" + std::to_string(lx + 22) +
-            "\" y2=\"" + std::to_string(ly) + "\" style=\"stroke:" + pair_colour[c] + ";stroke-width:2\"/>\n");
-    svg.text_px(lx + 26, ly + 4, "disc " + std::to_string(cond.j) + " on edge of " + std::to_string(cond.i), "font-size:11px");
+    entries.push_back({std::string("stroke:") + pair_colour[c] + ";stroke-width:2",
+                       "disc " + std::to_string(cond.j) + " crossing the edge of disc " + std::to_string(cond.i)});
   }
-  svg.axes("theta (degrees)", "delta (distance of disc " + std::to_string(kd) + ")", 30,
-           std::pow(10.0, std::floor(std::log10(span * 2.9 / 2))) );
+  entries.push_back({"stroke:#555;stroke-width:1.2;stroke-dasharray:5,3", "dashed: past edge end 1"});
+  svg.legend(entries, "critical curves");
+  svg.axes("theta (degrees)", "delta (distance of disc " + std::to_string(kd) + ")");
   svg.text_px(80, 24,
               "Contact curve (thick, physical branch between the asymptotes) and critical curves (dashed: edge end 1)",
               "font-size:13px");

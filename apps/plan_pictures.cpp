@@ -43,6 +43,21 @@ void extent(const Plan& plan, double& x0, double& x1, double& y0, double& y1) {
   x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
 }
 
+/// A panel's SVG with its text boxes (data-box, pixels) moved by the panel's offset, so that the
+/// boxes stay in the coordinates of the whole picture.
+std::string shift_text_boxes(std::string svg, double dx, double dy) {
+  const std::string key = "data-box=\"";
+  for (size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
+    const size_t start = at + key.size(), end = svg.find('"', start);
+    double b[4] = {0, 0, 0, 0};
+    if (std::sscanf(svg.c_str() + start, "%lf,%lf,%lf,%lf", &b[0], &b[1], &b[2], &b[3]) != 4) continue;
+    char text[96];
+    std::snprintf(text, sizeof text, "%.2f,%.2f,%.2f,%.2f", b[0] + dx, b[1] + dy, b[2] + dx, b[3] + dy);
+    svg.replace(start, end - start, text);
+  }
+  return svg;
+}
+
 void draw_config(Svg& svg, const k::Scene& s, double opacity, bool discs) {
   std::vector<std::pair<double, double>> pts;
   for (const auto& v : s.polygon) {
@@ -66,14 +81,44 @@ void draw_config(Svg& svg, const k::Scene& s, double opacity, bool discs) {
 std::string plan_snapshots_svg(const planner::PlanResult& r, const std::string& caption) {
   double x0, x1, y0, y1;
   extent(r.plan, x0, x1, y0, y1);
-  const double W = 900, H = std::clamp(900 * (y1 - y0) / (x1 - x0), 300.0, 1200.0);
-  Svg svg(W, H, x0, x1, y0, y1, 30);
+  const double W = 1200, plotw = 900, H = std::clamp(plotw * (y1 - y0) / (x1 - x0) + 60, 320.0, 1200.0);
+  Svg svg(W, H, x0, x1, y0, y1, 30, W - plotw - 30);
   const auto& imm = r.immobilized_after;
+  // Many configurations merge into one blob: draw at most 40 (every k-th, the last always).
+  const size_t every = std::max<size_t>(1, (imm.size() + 39) / 40);
+  size_t drawn = 0;
   for (size_t i = 0; i < imm.size(); ++i) {
+    if (i % every != 0 && i + 1 != imm.size()) continue;
     const k::Scene s = state_after(r.plan, imm[i] + 1);
     draw_config(svg, s, 0.15 + 0.5 * (i + 1) / imm.size(), i + 1 == imm.size());
+    ++drawn;
   }
   draw_config(svg, r.plan.start, 0.25, true);
+  // Start and end markers at the object's centroid, and the disc numbers at the start.
+  auto centroid = [](const k::Scene& s) {
+    double cx = 0, cy = 0;
+    for (const auto& v : s.polygon) {
+      const k::Vec2 w = k::to_world(s.object_pose, v);
+      cx += w.x(), cy += w.y();
+    }
+    const double n = static_cast<double>(s.polygon.size());
+    return k::Vec2(cx / n, cy / n);
+  };
+  const k::Scene last = state_after(r.plan, static_cast<int>(r.plan.steps.size()));
+  const k::Vec2 a = centroid(r.plan.start), b = centroid(last);
+  svg.dot(a.x(), a.y(), 5, "fill:white;stroke:#333;stroke-width:2");
+  svg.dot(b.x(), b.y(), 5, "fill:#1a7f37;stroke:#1a7f37");
+  for (int i = 0; i < 3; ++i)
+    svg.text_px(svg.px(r.plan.start.discs[i].x()) + 6, svg.py(r.plan.start.discs[i].y()) - 6, std::to_string(i),
+                std::string("font-size:12px;fill:") + kDiscColour[i]);
+  svg.scale_bar();
+  std::vector<Svg::LegendEntry> legend{
+      {"fill:#f2e6c9;stroke:#8a6d3b", "object, immobilized (darker: later)", true},
+      {"fill:white;stroke:#333;stroke-width:2", "start (centroid)", true},
+      {"fill:#1a7f37", "end (centroid)", true}};
+  for (int i = 0; i < 3; ++i) legend.push_back({std::string("fill:") + kDiscColour[i], "disc " + std::to_string(i), true});
+  svg.legend(legend, drawn < imm.size() ? std::to_string(drawn) + " of " + std::to_string(imm.size()) + " configurations"
+                                        : std::to_string(imm.size()) + " configurations");
   svg.text_px(10, 20, caption, "font-size:14px");
   return svg.str();
 }
@@ -137,7 +182,7 @@ std::string plan_stages_svg(const Plan& plan, int first, int last, const std::st
     draw_config(svg, s, 0.8, true);
     svg.text_px(8, ph - 8, p == 0 ? "start" : plan.steps[n - 1].label, "font-size:11px");
     out << "<g transform=\"translate(" << (p % cols) * pw << "," << 30 + (p / cols) * ph << ")\">\n";
-    std::string inner = svg.str();
+    std::string inner = shift_text_boxes(svg.str(), (p % cols) * pw, 30 + (p / cols) * ph);
     inner = inner.substr(inner.find('\n') + 1);
     inner = inner.substr(0, inner.rfind("</svg>"));
     out << inner << "<rect width=\"" << pw << "\" height=\"" << ph << "\" style=\"fill:none;stroke:#ccc\"/>\n</g>\n";

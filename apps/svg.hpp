@@ -9,8 +9,10 @@ namespace ics::apps {
 
 class Svg {
  public:
-  /// Maps [x0, x1] x [y0, y1] onto a width x height picture with a margin (y points up).
-  Svg(double width, double height, double x0, double x1, double y0, double y1, double margin = 60);
+  /// Maps [x0, x1] x [y0, y1] onto a width x height picture with a margin (y points up);
+  /// right_margin (default: the margin) leaves room for a legend beside the plotting box.
+  Svg(double width, double height, double x0, double x1, double y0, double y1, double margin = 60,
+      double right_margin = -1);
 
   double px(double x) const;
   double py(double y) const;
@@ -22,8 +24,25 @@ class Svg {
   void text(double x, double y, const std::string& s, const std::string& style = "font-size:13px");
   void text_px(double x, double y, const std::string& s, const std::string& style = "font-size:13px");
   void arrow(double xa, double ya, double xb, double yb, const std::string& colour);
-  /// Axes with ticks and labels along the bottom and left of the plotting box.
-  void axes(const std::string& xlabel, const std::string& ylabel, double xtick, double ytick);
+  /// Axes with ticks and labels along the bottom and left of the plotting box: 4 to 8 ticks of
+  /// step 1, 2 or 5 x 10^k whatever the range, labelled with the digits that tell them apart.
+  void axes(const std::string& xlabel, const std::string& ylabel);
+  /// The tick values nice_ticks chooses for [lo, hi].
+  static std::vector<double> nice_ticks(double lo, double hi);
+  /// A legend in the right margin, from the top of the plotting box: (style of a short line or,
+  /// with `dot`, of a marker; label).
+  struct LegendEntry {
+    std::string style, label;
+    bool dot = false;
+  };
+  void legend(const std::vector<LegendEntry>& entries, const std::string& title = "");
+  /// A scale bar of a round length at the lower left of the plotting box.
+  void scale_bar();
+  /// Every text's box (pixels, estimated from the font size): tests check none overlaps another.
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  const std::vector<Box>& text_boxes() const { return boxes_; }
   void raw(const std::string& s) { body_ << s; }
   /// Everything drawn between these two calls is clipped to the plotting box.
   void begin_clip();
@@ -33,8 +52,10 @@ class Svg {
   void save(const std::string& path) const;
 
  private:
-  double w_, h_, x0_, x1_, y0_, y1_, m_;
+  double w_, h_, x0_, x1_, y0_, y1_, m_, mr_;
   std::ostringstream body_;
+  std::vector<Box> boxes_;
+  void text_box(double x, double y, const std::string& s, const std::string& style);
 };
 
 }  // namespace ics::apps

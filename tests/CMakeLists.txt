@@ -39,3 +39,6 @@ set_tests_properties(cli_bench_quick PROPERTIES TIMEOUT 300)
 add_test(NAME cli_viewer_in_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/viewer.sh $<TARGET_FILE:ics>
          ${CMAKE_SOURCE_DIR}/data)
 set_tests_properties(cli_viewer_in_chromium PROPERTIES TIMEOUT 600)
+add_test(NAME cli_figures_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/figures.sh $<TARGET_FILE:ics>
+         ${CMAKE_SOURCE_DIR}/data)
+set_tests_properties(cli_figures_render PROPERTIES TIMEOUT 600)

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# Every figure the tool draws renders (rsvg-convert to PNG), has 4 to 8 ticks per axis, and no
+# two of its texts overlap (the SVG writer records each text's box as data-box); scenes at
+# 1e-6 scale and 1e6 away included.
+set -u
+ics="$1"; data="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+command -v rsvg-convert > /dev/null || { echo "FAIL: rsvg-convert is not installed (scripts/install-deps.sh test installs it)"; exit 1; }
+"$ics" demo --out "$tmp/demo" > /dev/null || { echo "FAIL: ics demo"; exit 1; }
+python3 - "$data/paper-triangle.json" "$tmp" <<'PY'
+import json, sys
+from fractions import Fraction
+s = json.load(open(sys.argv[1]))
+num = lambda v: float(Fraction(v)) if isinstance(v, str) else float(v)
+def scaled(k, off):
+    t = json.loads(json.dumps(s))
+    t["polygon"] = [[num(x) * k for x in v] for v in s["polygon"]]
+    t["discs"] = [[num(x) * k + off for x in v] for v in s["discs"]]
+    t["disc_radius"] = num(s["disc_radius"]) * k
+    t["object_pose"] = [num(s["object_pose"][0]) * k + off, num(s["object_pose"][1]) * k + off, num(s["object_pose"][2])]
+    return t
+json.dump(scaled(1e-6, 0), open(sys.argv[2] + "/tiny.json", "w"))
+json.dump(scaled(1, 1e6), open(sys.argv[2] + "/far.json", "w"))
+PY
+for sc in tiny far; do
+  "$ics" curves "$tmp/$sc.json" --disc 0 --dir 0,-1 --svg "$tmp/curves-$sc.svg" > /dev/null || echo "FAIL: curves $sc"
+  "$ics" show "$tmp/$sc.json" --svg "$tmp/show-$sc.svg" > /dev/null || echo "FAIL: show $sc"
+done
+"$ics" bench --quick --out "$tmp/bench" > /dev/null || echo "FAIL: bench"
+fail=0; n=0
+for f in "$tmp"/demo/*.svg "$tmp"/*.svg "$tmp"/bench/*.svg; do
+  n=$((n + 1))
+  if ! rsvg-convert "$f" -o "${f%.svg}.png" 2> "$tmp/err" || [ ! -s "${f%.svg}.png" ]; then
+    echo "FAIL: $(basename "$f") does not render: $(cat "$tmp/err")"; fail=$((fail + 1)); continue
+  fi
+  if ! python3 - "$f" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+bad = 0
+for m in re.finditer(r'data-ticks="(\d+),(\d+)"', text):
+    for axis, k in zip("xy", map(int, m.groups())):
+        if not 4 <= k <= 8:
+            print(f"FAIL: {sys.argv[1]}: {k} ticks on the {axis} axis"); bad += 1
+size = re.search(r'<svg[^>]*width="([0-9.]+)"[^>]*height="([0-9.]+)"', text)
+W, H = (float(size.group(1)), float(size.group(2))) if size else (1e9, 1e9)
+boxes = []
+for m in re.finditer(r'<text[^>]*data-box="([^"]+)"[^>]*>([^<]*)<', text):
+    boxes.append((list(map(float, m.group(1).split(","))), m.group(2)))
+for b, t in boxes:
+    if b[0] < -1 or b[2] > W + 1 or b[1] < -1 or b[3] > H + 1:
+        print(f"FAIL: {sys.argv[1].split('/')[-1]}: '{t}' leaves the picture"); bad += 1
+for i in range(len(boxes)):
+    for j in range(i + 1, len(boxes)):
+        (a, ta), (b, tb) = boxes[i], boxes[j]
+        if a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]:
+            print(f"FAIL: {sys.argv[1].split('/')[-1]}: '{ta}' overlaps '{tb}'"); bad += 1
+sys.exit(1 if bad else 0)
+PY
+  then fail=$((fail + 1)); fi
+done
+echo "figures: $((n - fail)) of $n passed"
+[ "$fail" -eq 0 ] && [ "$n" -ge 10 ]
