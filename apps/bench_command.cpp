@@ -294,6 +294,37 @@ std::string plot_svg(const std::string& title, const std::string& xlabel, const 
   return svg.str();
 }
 
+/// One panel per series, on common axes (the same x and y ranges), three to a row.
+std::string small_multiples_svg(const std::string& title, const std::string& xlabel, const std::string& ylabel,
+                                const std::map<std::string, std::vector<std::pair<double, double>>>& series) {
+  double x0 = INFINITY, x1 = -INFINITY, y1 = 0;
+  for (const auto& [name, pts] : series)
+    for (const auto& [x, y] : pts) x0 = std::min(x0, x), x1 = std::max(x1, x), y1 = std::max(y1, y);
+  if (!(x1 > x0)) x1 = x0 + 1;
+  if (!(y1 > 0)) y1 = 1;
+  const double pw = 390, ph = 250;
+  const int cols = 3, rows = (static_cast<int>(series.size()) + cols - 1) / cols;
+  std::ostringstream out;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << cols * pw << "\" height=\"" << rows * ph + 36
+      << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<text x=\"10\" y=\"22\" style=\"font-family:sans-serif;font-size:14px\">" << title << "</text>\n";
+  int p = 0;
+  for (const auto& [name, pts] : series) {
+    Svg svg(pw, ph, x0, x1, -0.05 * y1, 1.08 * y1, 48);
+    std::vector<std::pair<double, double>> line(pts.begin(), pts.end());
+    svg.begin_clip();
+    svg.polyline(line, "stroke:#1f77b4;stroke-width:2");
+    for (const auto& q : line) svg.dot(q.first, q.second, 3, "fill:#1f77b4");
+    svg.end_clip();
+    svg.axes(xlabel, ylabel);
+    svg.text_px(12, 30, name, "font-size:11px;font-weight:bold");
+    out << svg.embedded((p % cols) * pw, 36 + (p / cols) * ph);
+    ++p;
+  }
+  out << "</svg>\n";
+  return out.str();
+}
+
 int run_bench(bool quick, bool as_json, const std::string& out_dir) {
   const auto t_start = Clock::now();
   std::mt19937 rng(20261212);
@@ -485,7 +516,8 @@ int run_bench(bool quick, bool as_json, const std::string& out_dir) {
     files.add(out_dir + "/time-vs-vertices.svg",
               plot_svg("Time against polygon size", "vertices", "time (us)", size_series, true));
     files.add(out_dir + "/disagreement-vs-k.svg",
-              plot_svg("Floating point (tolerance 1e-9) disagreeing with exact, per family", "k", "rate", rate_series, false));
+              small_multiples_svg("Floating point (tolerance 1e-9) disagreeing with exact: one panel per family",
+                                  "k (step or geometry 10^-k from the event)", "rate", rate_series));
     std::ostringstream md;
     md << "# ics bench results\n\n" << (quick ? "Quick run" : "Full run") << ", " << j["seconds"].get<double>()
        << " s.\n\n| quantity | median |\n|---|---|\n"

@@ -43,21 +43,6 @@ void extent(const Plan& plan, double& x0, double& x1, double& y0, double& y1) {
   x0 -= pad, x1 += pad, y0 -= pad, y1 += pad;
 }
 
-/// A panel's SVG with its text boxes (data-box, pixels) moved by the panel's offset, so that the
-/// boxes stay in the coordinates of the whole picture.
-std::string shift_text_boxes(std::string svg, double dx, double dy) {
-  const std::string key = "data-box=\"";
-  for (size_t at = svg.find(key); at != std::string::npos; at = svg.find(key, at + 1)) {
-    const size_t start = at + key.size(), end = svg.find('"', start);
-    double b[4] = {0, 0, 0, 0};
-    if (std::sscanf(svg.c_str() + start, "%lf,%lf,%lf,%lf", &b[0], &b[1], &b[2], &b[3]) != 4) continue;
-    char text[96];
-    std::snprintf(text, sizeof text, "%.2f,%.2f,%.2f,%.2f", b[0] + dx, b[1] + dy, b[2] + dx, b[3] + dy);
-    svg.replace(start, end - start, text);
-  }
-  return svg;
-}
-
 void draw_config(Svg& svg, const k::Scene& s, double opacity, bool discs) {
   std::vector<std::pair<double, double>> pts;
   for (const auto& v : s.polygon) {
@@ -181,11 +166,8 @@ std::string plan_stages_svg(const Plan& plan, int first, int last, const std::st
     }
     draw_config(svg, s, 0.8, true);
     svg.text_px(8, ph - 8, p == 0 ? "start" : plan.steps[n - 1].label, "font-size:11px");
-    out << "<g transform=\"translate(" << (p % cols) * pw << "," << 30 + (p / cols) * ph << ")\">\n";
-    std::string inner = shift_text_boxes(svg.str(), (p % cols) * pw, 30 + (p / cols) * ph);
-    inner = inner.substr(inner.find('\n') + 1);
-    inner = inner.substr(0, inner.rfind("</svg>"));
-    out << inner << "<rect width=\"" << pw << "\" height=\"" << ph << "\" style=\"fill:none;stroke:#ccc\"/>\n</g>\n";
+    svg.raw("<rect width=\"" + std::to_string(pw) + "\" height=\"" + std::to_string(ph) + "\" style=\"fill:none;stroke:#ccc\"/>\n");
+    out << svg.embedded((p % cols) * pw, 30 + (p / cols) * ph);
   }
   out << "</svg>\n";
   return out.str();

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <cstdio>
 #include <fstream>
 #include <stdexcept>
@@ -205,6 +206,27 @@ std::string Svg::str() const {
     << body_.str() << "</svg>\n";
   return o.str();
 }
+std::string Svg::embedded(double dx, double dy) const {
+  std::string inner = body_.str();
+  const std::string key = "data-box=\"";
+  for (size_t at = inner.find(key); at != std::string::npos; at = inner.find(key, at + 1)) {
+    const size_t start = at + key.size(), end = inner.find('"', start);
+    double b[4] = {0, 0, 0, 0};
+    if (std::sscanf(inner.c_str() + start, "%lf,%lf,%lf,%lf", &b[0], &b[1], &b[2], &b[3]) != 4) continue;
+    char text[96];
+    std::snprintf(text, sizeof text, "%.2f,%.2f,%.2f,%.2f", b[0] + dx, b[1] + dy, b[2] + dx, b[3] + dy);
+    inner.replace(start, end - start, text);
+  }
+  // Clip paths need ids unique in the larger picture.
+  char id[48];
+  std::snprintf(id, sizeof id, "plotbox-%d-%d", static_cast<int>(dx), static_cast<int>(dy));
+  for (size_t at = inner.find("plotbox"); at != std::string::npos; at = inner.find("plotbox", at + 1)) {
+    inner.replace(at, 7, id);
+    at += std::strlen(id) - 7;
+  }
+  return "<g transform=\"translate(" + f(dx) + "," + f(dy) + ")\">\n" + inner + "</g>\n";
+}
+
 void Svg::save(const std::string& path) const {
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");

@@ -48,6 +48,8 @@ class Svg {
   void begin_clip();
   void end_clip() { body_ << "</g>\n"; }
   std::string str() const;
+  /// The picture as a group placed at (dx, dy) of a larger one (its text boxes moved with it).
+  std::string embedded(double dx, double dy) const;
   /// Writes to path; throws std::runtime_error naming the path on failure.
   void save(const std::string& path) const;
 
