@@ -10,6 +10,33 @@
 #include <stdexcept>
 
 namespace ics::certify::exact {
+namespace {
+/// For each ordered pair (i, j): whether the crossing of the lines of E_i and E_j lies on E_i's
+/// side of its end 0 and of its end 1, decided with kernel K's predicates (exact, or intervals
+/// that throw when uncertain).
+template <class K>
+std::array<bool, 12> crossings_on_segments(const std::array<typename K::Segment_2, 3>& seg) {
+  using FT = typename K::FT;
+  std::array<bool, 12> ok{};
+  int k = 0;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {
+      if (i == j) continue;
+      const auto x = CGAL::intersection(seg[i].supporting_line(), seg[j].supporting_line());
+      const typename K::Point_2* p = x ? boost::get<typename K::Point_2>(&*x) : nullptr;
+      // The crossing lies on E_i, or past its end 0 (the edge's first vertex) or end 1.
+      bool end0 = true, end1 = true;
+      if (p) {
+        const typename K::Vector_2 dir = seg[i].target() - seg[i].source();
+        end0 = CGAL::compare(CGAL::scalar_product(*p - seg[i].source(), dir), FT(0)) != CGAL::SMALLER;
+        end1 = CGAL::compare(CGAL::scalar_product(seg[i].target() - *p, dir), FT(0)) != CGAL::SMALLER;
+      }
+      ok[k++] = end0;
+      ok[k++] = end1;
+    }
+  return ok;
+}
+}  // namespace
 
 std::array<bool, 12> enclosure_by_segments(const Frame& f, const std::array<P2, 3>& q, const Q& t) {
   using K = CGAL::Exact_predicates_exact_constructions_kernel_with_sqrt;
@@ -29,24 +56,7 @@ std::array<bool, 12> enclosure_by_segments(const Frame& f, const std::array<P2, 
     const K::Point_2 eb = Qi - R(FT(B.x) - r * nx, FT(B.y) - r * ny);
     seg[i] = K::Segment_2(ea, eb);
   }
-  std::array<bool, 12> ok{};
-  int k = 0;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) {
-      if (i == j) continue;
-      const auto x = CGAL::intersection(seg[i].supporting_line(), seg[j].supporting_line());
-      const K::Point_2* p = x ? boost::get<K::Point_2>(&*x) : nullptr;
-      // The crossing lies on E_i, or past its end 0 (the edge's first vertex) or end 1.
-      bool end0 = true, end1 = true;
-      if (p) {
-        const K::Vector_2 dir = seg[i].target() - seg[i].source();
-        end0 = CGAL::compare(CGAL::scalar_product(*p - seg[i].source(), dir), FT(0)) != CGAL::SMALLER;
-        end1 = CGAL::compare(CGAL::scalar_product(seg[i].target() - *p, dir), FT(0)) != CGAL::SMALLER;
-      }
-      ok[k++] = end0;
-      ok[k++] = end1;
-    }
-  return ok;
+  return crossings_on_segments<K>(seg);
 }
 
 /// Cross-checks the polynomial decision against the exact arrangement of the contact segments
@@ -90,22 +100,7 @@ std::optional<bool> cross_check_interval(const std::vector<P2T<Iv>>& vertices, c
       const K::Point_2 Qi(q[i].x, q[i].y);
       seg[i] = K::Segment_2(Qi - R(A.x - r * u.x, A.y - r * u.y), Qi - R(B.x - r * u.x, B.y - r * u.y));
     }
-    std::array<bool, 12> by_segments{};
-    int k = 0;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) {
-        if (i == j) continue;
-        const auto x = CGAL::intersection(seg[i].supporting_line(), seg[j].supporting_line());
-        const K::Point_2* p = x ? boost::get<K::Point_2>(&*x) : nullptr;
-        bool end0 = true, end1 = true;
-        if (p) {
-          const K::Vector_2 dir = seg[i].target() - seg[i].source();
-          end0 = CGAL::compare(CGAL::scalar_product(*p - seg[i].source(), dir), Iv(0)) != CGAL::SMALLER;
-          end1 = CGAL::compare(CGAL::scalar_product(seg[i].target() - *p, dir), Iv(0)) != CGAL::SMALLER;
-        }
-        by_segments[k++] = end0;
-        by_segments[k++] = end1;
-      }
+    const std::array<bool, 12> by_segments = crossings_on_segments<K>(seg);
     const std::array<bool, 12> by_harmonics = enclosure_by_harmonics<Iv>(fam, s, c, sn);
     if (by_segments != by_harmonics)
       throw std::logic_error("internal: the interval arrangement test and the polynomial test disagree");
