@@ -19,7 +19,13 @@ ExactMaxIcs exact_max_ics_q(const io::SceneSpec& scene, int k, const Q& vx, cons
 /// excludes zero. nullopt whenever a step cannot decide: the exact route then runs.
 std::optional<ExactMaxIcs> filtered_max_ics(const Frame& f, const std::array<QPoint, 3>& q, int k, const Q& vx,
                                             const Q& vy, int digits) {
-  const StepFilter filter(f);
+  std::optional<StepFilter> made;
+  try {
+    made.emplace(f);
+  } catch (const Undecided&) {
+    return std::nullopt;  // differences beyond the doubles' range
+  }
+  const StepFilter& filter = *made;
   if (!filter.cage_holds(q)) return std::nullopt;
   double extent = 0;
   for (const auto& v : f.vertices)

@@ -40,7 +40,12 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
   Report rep;
   rep.exact_only = options.exact_only;
   const Frame f = make_frame(plan.scene);
-  const std::optional<StepFilter> filter = options.exact_only ? std::nullopt : std::optional<StepFilter>(StepFilter(f));
+  std::optional<StepFilter> filter;
+  if (!options.exact_only) try {
+      filter.emplace(f);
+    } catch (const Undecided&) {
+      // Coordinates whose differences leave the doubles' range: the exact path alone.
+    }
   std::array<QPoint, 3> q = disc_centres(plan.scene);
   const Pose3 nominal = pose_of(plan.scene.object_pose);
   size_t i = 0;
