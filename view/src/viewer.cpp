@@ -261,6 +261,7 @@ VerdictInfo verdict_info_from_json(const std::string& text, size_t plan_steps, c
 
 std::string plan_viewer_html(const io::PlanSpec& plan, const std::optional<VerdictInfo>& verdicts, const std::string& title) {
   const kernel::Scene s = io::to_kernel(plan.scene);
+  if (auto e = kernel::validate_polygon(s.polygon)) throw io::InputError("scene." + e->field, e->message);
   json d;
   d["title"] = title;
   d["polygon"] = json::array();
