@@ -22,6 +22,9 @@ ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp planner/test_
 target_link_libraries(test_planner PRIVATE ics::planner)
 ics_test(test_certify certify/test_certify.cpp certify/test_soundness.cpp certify/test_plan_family.cpp)
 target_link_libraries(test_certify PRIVATE ics::planner ics::certify)
+# The filter's internals (certify/src): CGAL's flags (-frounding-math) and headers, as in ics::certify.
+ics_test(test_certify_filter certify/test_bernstein.cpp)
+target_link_libraries(test_certify_filter PRIVATE ics::certify CGAL::CGAL ${MPFI_LIBRARY})
 
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/bad_input.sh $<TARGET_FILE:ics>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
