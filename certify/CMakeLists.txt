@@ -1,4 +1,5 @@
-# ics::certify: exact certification with CGAL (CORE::Expr, exact kernel), GMP, MPFR and MPFI.
+# ics::certify: certification with CGAL (Interval_nt filter, CORE::Expr, exact and interval kernels), GMP,
+# MPFR and MPFI; one stage per file in src/.
 find_package(CGAL REQUIRED)
 find_library(MPFI_LIBRARY mpfi REQUIRED)
 add_library(ics_certify

@@ -1,4 +1,5 @@
-// Exact certification of plans and exact MaxICS: every decision in exact arithmetic (no CGAL types here).
+// Certification of plans and exact MaxICS: every decision rigorous (certified intervals where they
+// decide, exact arithmetic elsewhere); no CGAL types in this header.
 #pragma once
 
 #include <array>
