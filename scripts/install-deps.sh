@@ -4,9 +4,10 @@ set -euo pipefail
 packages=(cmake g++ make ccache libcgal-dev libgmp-dev libmpfr-dev libmpfi-dev libeigen3-dev
           catch2 nlohmann-json3-dev libcli11-dev libbenchmark-dev libompl-dev python3)
 # `install-deps.sh fuzz` adds what the libFuzzer build needs; `install-deps.sh test` what the
-# tests use beyond the build: a headless browser for the viewer, rsvg-convert for the pictures.
+# tests use beyond the build: a headless browser for the viewer, rsvg-convert for the pictures,
+# jsonschema (Debian's interpreter) for the file formats.
 if [ "${1:-}" = "fuzz" ]; then packages+=(clang libclang-rt-14-dev); fi
-if [ "${1:-}" = "test" ]; then packages+=(chromium librsvg2-bin); fi
+if [ "${1:-}" = "test" ]; then packages+=(chromium librsvg2-bin python3-jsonschema); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -46,3 +46,4 @@ set_tests_properties(cli_viewer_in_chromium PROPERTIES TIMEOUT 600)
 add_test(NAME cli_figures_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/figures.sh $<TARGET_FILE:ics>
          ${CMAKE_SOURCE_DIR}/data)
 set_tests_properties(cli_figures_render PROPERTIES TIMEOUT 600)
+add_test(NAME cli_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/schemas.sh $<TARGET_FILE:ics> ${CMAKE_SOURCE_DIR})

@@ -1,0 +1,74 @@
+#!/usr/bin/env bash
+# The JSON Schemas in schemas/ accept every scene and plan file the project ships or writes and
+# the reports `ics certify --json` prints, and reject structurally wrong files.
+set -u
+ics="$1"; root="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+# Debian's interpreter (python3-jsonschema), else whichever python3 has the module.
+py=""
+for p in /usr/bin/python3 python3; do
+  if "$p" -c "import jsonschema" 2> /dev/null; then py="$p"; break; fi
+done
+[ -n "$py" ] || { echo "FAIL: no python3 with jsonschema (scripts/install-deps.sh test installs python3-jsonschema)"; exit 1; }
+"$ics" plan "$root/data/paper-triangle-grasp-r0.05.json" --goal 1,0.5,0.5 -o "$tmp/plan-written.json" > /dev/null
+"$ics" plan "$root/data/rational-triangle.json" --goal 0.5,0,0.2 -o "$tmp/plan-rational.json" > /dev/null
+for p in "$root/data/isosceles-symmetric-plan.json" "$root/tests/cli/cases/plan-certified.json" \
+         "$root/tests/cli/cases/plan-critical.json" "$root/tests/cli/cases/plan-refuted.json" "$tmp"/plan-*.json; do
+  b=$(basename "$p" .json)
+  "$ics" certify "$p" --json > "$tmp/report-$b.json"
+  "$ics" certify "$p" --json --fp --strict-poses > "$tmp/report-fp-$b.json"
+  "$ics" certify "$p" --json --exact-only > "$tmp/report-exact-$b.json"
+done
+"$py" - "$root/schemas" "$root" "$tmp" <<'PY'
+import glob, json, os, sys, warnings
+warnings.simplefilter("ignore")
+import jsonschema
+schemas_dir, root, tmp = sys.argv[1:4]
+store = {}
+for f in glob.glob(os.path.join(schemas_dir, "*.schema.json")):
+    s = json.load(open(f))
+    jsonschema.Draft202012Validator.check_schema(s)
+    store[s["$id"]] = s
+try:  # jsonschema >= 4.18: the referencing registry
+    import referencing, referencing.jsonschema
+    registry = referencing.Registry().with_resources(
+        [(i, referencing.Resource.from_contents(s, default_specification=referencing.jsonschema.DRAFT202012))
+         for i, s in store.items()])
+    def validator(name):
+        return jsonschema.Draft202012Validator(store["https://ics.invalid/schemas/" + name], registry=registry)
+except ImportError:  # Debian 12's jsonschema 4.10: RefResolver with a store
+    def validator(name):
+        s = store["https://ics.invalid/schemas/" + name]
+        return jsonschema.Draft202012Validator(s, resolver=jsonschema.RefResolver(base_uri=s["$id"], referrer=s, store=store))
+scene, plan, report = validator("scene.schema.json"), validator("plan.schema.json"), validator("certify-report.schema.json")
+fail = n = 0
+def expect(v, path, valid):
+    global fail, n
+    n += 1
+    errors = list(v.iter_errors(json.load(open(path))))
+    if bool(errors) == valid:
+        fail += 1
+        print(f"FAIL: {os.path.basename(path)} should be {'valid' if valid else 'invalid'}"
+              + (f": {errors[0].message}" if errors else ""))
+for f in sorted(glob.glob(os.path.join(root, "data", "*.json"))):
+    expect(plan if json.load(open(f)).get("format") else scene, f, True)
+for f in ["plan-certified.json", "plan-critical.json", "plan-refuted.json", "plan-not-caged.json", "plan-late-approach.json"]:
+    expect(plan, os.path.join(root, "tests/cli/cases", f), True)
+for f in sorted(glob.glob(os.path.join(tmp, "plan-*.json"))):
+    expect(plan, f, True)
+for f in sorted(glob.glob(os.path.join(tmp, "report-*.json"))):
+    expect(report, f, True)
+# Structurally wrong: unknown format, missing edges, a typo'd key, a disc index out of range.
+for f in ["plan-unknown-format.json", "missing-edges.json"]:
+    expect(plan if "plan" in f else scene, os.path.join(root, "tests/cli/cases", f), False)
+bad = json.load(open(os.path.join(root, "tests/cli/cases/plan-certified.json")))
+bad["scene"]["disc_raduis"] = bad["scene"].pop("disc_radius")
+json.dump(bad, open(os.path.join(tmp, "typo.json"), "w"))
+expect(plan, os.path.join(tmp, "typo.json"), False)
+bad = json.load(open(os.path.join(root, "tests/cli/cases/plan-certified.json")))
+bad["steps"][0]["disc"] = 3
+json.dump(bad, open(os.path.join(tmp, "disc3.json"), "w"))
+expect(plan, os.path.join(tmp, "disc3.json"), False)
+print(f"schemas: {n - fail} of {n} passed")
+sys.exit(1 if fail or n < 20 else 0)
+PY
