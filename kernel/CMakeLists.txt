@@ -4,7 +4,10 @@ add_library(ics_kernel
   src/polynomial.cpp
   src/scene.cpp
   src/cage.cpp
-  src/max_ics.cpp)
+  src/max_ics.cpp
+  src/offset_fit.cpp
+  src/complete.cpp
+  src/complete_max_ics.cpp)
 add_library(ics::kernel ALIAS ics_kernel)
 target_include_directories(ics_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ics_kernel PUBLIC Eigen3::Eigen)

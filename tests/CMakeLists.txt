@@ -15,7 +15,8 @@ ics_test(test_kernel
   kernel/test_scene.cpp
   kernel/test_cage.cpp
   kernel/test_max_ics.cpp
-  kernel/test_complete_notes.cpp)
+  kernel/test_complete_notes.cpp
+  kernel/test_complete.cpp)
 ics_test(test_io io/test_number.cpp io/test_scene_io.cpp io/test_hostile.cpp)
 ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp planner/test_approach.cpp planner/test_frame.cpp
   planner/test_plan_check.cpp)

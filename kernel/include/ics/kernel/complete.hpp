@@ -1,0 +1,186 @@
+// The complete caging test (COMPLETE.md): is the object's component of free poses bounded?
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include "ics/kernel/scene.hpp"
+
+namespace ics::kernel {
+
+/// The paper's criterion (contact segments enclose the slice; sufficient only) or the complete one.
+enum class Criterion { Ics, Complete };
+const char* to_string(Criterion c);
+
+/// A contact of a disc with a feature of the polygon (object frame).
+struct FeatureContact {
+  int disc = 0;
+  bool vertex = false;  ///< vertex `index`, else edge `index` (from vertex index to index + 1)
+  int index = 0;
+};
+
+/// The smallest offset s such that a translate of P (+) D(s) (P (-) D(|s|) for s < 0) holds
+/// the given object-frame points: min over u of max_i sd(q_i - u, P). Three points: the
+/// triple intersection of the C-obstacles is non-empty iff s < r. Two points: the pair's
+/// C-obstacles meet iff s < r.
+struct OffsetFit {
+  double s = 0.0;
+  Vec2 u = Vec2::Zero();                ///< a minimiser (the translation, object frame)
+  std::vector<FeatureContact> contacts;  ///< the features of the basis at the minimum
+  bool enumerated = false;               ///< the local search failed its optimality check
+};
+
+/// The end of an orientation interval of the hole.
+struct HoleEnd {
+  enum class Kind {
+    Jam,      ///< the triple intersection appears: the hole shrinks to a point
+    Opening,  ///< pair (i, j) separates: the hole opens to the outside
+    Critical, ///< both at once, within the tolerance
+    None,     ///< the interval is the whole circle
+  };
+  Kind kind = Kind::None;
+  double theta = 0.0;
+  int i = -1, j = -1;                  ///< the pair, for an opening
+  std::vector<FeatureContact> contacts;  ///< the jam's contacts
+};
+const char* to_string(HoleEnd::Kind k);
+
+enum class CompleteStatus {
+  Caged,         ///< both ends of the object's interval are jams (or it is the whole circle)
+  Escapes,       ///< an end opens, or there is no hole around the object at its orientation
+  InvalidInput,  ///< the scene fails validation
+  Collides,      ///< a disc overlaps the object beyond the tolerance
+};
+const char* to_string(CompleteStatus s);
+
+/// Why an escaping configuration escapes.
+enum class EscapeReason {
+  None,         ///< caged
+  PairApart,    ///< at the object's orientation a pair of C-obstacles does not meet
+  Triple,       ///< at the object's orientation the three C-obstacles have a common point
+  OutsideHole,  ///< the hole exists but the object's translation is not in it
+  Opening,      ///< an end of the object's interval is an opening
+};
+const char* to_string(EscapeReason r);
+
+struct CompleteOptions {
+  /// Relative to the polygon's diameter: overlaps below this count as touching; a jam margin
+  /// within it of zero is a jam (an immobilizing start has a one-point interval).
+  double contact_tolerance = kDefaultOverlapTolerance;
+  /// Relative to the diameter: a pair margin and a jam margin both within it of zero at an end
+  /// make that end Critical.
+  double critical_tolerance = 1e-9;
+};
+
+struct CompleteCage {
+  CompleteStatus status = CompleteStatus::InvalidInput;
+  EscapeReason reason = EscapeReason::None;
+  std::string message;
+  double lo = 0.0, hi = 0.0;  ///< the object's orientation interval [lo, hi] (lo <= theta_0 <= hi)
+  bool whole_circle = false;
+  HoleEnd lower, upper;
+  /// Caged: the smallest pair margin over the interval (a length: how far the nearest pair is
+  /// from letting the object through), at margin_theta by pair margin_pair. Escapes: minus the
+  /// jam margin at the opening end (how far the hole is from closing there), <= 0.
+  double margin = 0.0;
+  double margin_theta = 0.0;
+  std::array<int, 2> margin_pair{-1, -1};
+  int evaluations = 0;  ///< jam-margin evaluations
+  bool caged() const { return status == CompleteStatus::Caged; }
+};
+
+/// The complete test of a static configuration, r >= 0.
+CompleteCage caged(const Scene& scene, const CompleteOptions& options = {});
+
+/// The slice functions of a configuration, for tests and pictures: in the frame where the
+/// object's centroid is at the origin at its scene pose.
+class CompleteSlices {
+ public:
+  explicit CompleteSlices(const Scene& scene);
+  /// r - sd(R(-theta)(Q_i - Q_j), P - P) / 2: > 0 iff the C-obstacles of i and j meet.
+  double pair_margin(int i, int j, double theta) const;
+  /// s*(theta) - r (OffsetFit of the three discs): >= 0 iff there is no common point.
+  /// `hint`, when given, is a translation near the minimiser (the previous one of a walk in
+  /// theta: the search starts there) and receives this one's.
+  double jam_margin(double theta, OffsetFit* fit = nullptr, Vec2* hint = nullptr) const;
+  OffsetFit fit(double theta, const std::vector<int>& discs, const Vec2* hint = nullptr) const;
+  /// The first t in [0, length] with pair_margin(i, j, from + sigma t) = level, or infinity:
+  /// in closed form, where the circle of R(-theta)(Q_i - Q_j) meets the offset boundary of P - P
+  /// (lines of its edges, circles of its vertices). A touch counts as a crossing.
+  double pair_first_level(int i, int j, double from, double sigma, double level, double length) const;
+  /// Lipschitz constants in theta.
+  double pair_lipschitz(int i, int j) const;
+  double jam_lipschitz() const { return jam_lip_; }
+  const std::vector<Vec2>& polygon() const { return poly_; }        ///< centred at its centroid
+  const std::array<Vec2, 3>& discs() const { return discs_; }        ///< relative to origin()
+  Vec2 origin() const { return origin_; }                            ///< world point of the centroid at the scene pose
+  Vec2 centroid() const { return centroid_; }                        ///< object frame
+  double radius() const { return r_; }
+  double diameter() const { return diam_; }
+  /// Scene pose of the object whose centroid is at world origin() + tau, orientation theta.
+  Pose scene_pose(const Vec2& tau, double theta) const;
+  /// Smallest of sd(R(-theta)(Q_i - tau), P) - r: > 0 iff the pose is free.
+  double clearance(const Vec2& tau, double theta) const;
+  /// The object at (tau, theta) lies in the hole: the triangle of pair points winds around it.
+  bool in_hole(const Vec2& tau, double theta) const;
+
+ private:
+  std::vector<Vec2> poly_, normals_, diff_;  ///< P centred, its outward normals, P - P
+  std::vector<double> offsets_;
+  std::array<Vec2, 3> discs_;
+  Vec2 origin_, centroid_;
+  double r_ = 0, diam_ = 1, jam_lip_ = 0;
+  friend struct OffsetSolver;
+};
+
+/// Signed distance from p to a convex CCW polygon (negative inside), with the nearest feature.
+double signed_distance_feature(const std::vector<Vec2>& polygon, const Vec2& p, bool* vertex, int* index);
+
+}  // namespace ics::kernel
+
+#include "ics/kernel/max_ics.hpp"
+
+namespace ics::kernel {
+
+/// What ends a motion under the complete criterion.
+struct CompleteMotionEvent {
+  enum class Kind {
+    Opening,   ///< pair (i, j) separates at theta inside a reachable interval or at its end
+    Merge,     ///< a reachable interval joins, across a closing neck, one that opens at pair (i, j)
+    Vanishes,  ///< every reachable interval shrinks to nothing: the object is squeezed (closing move)
+    Limit,     ///< still caged after the largest travel searched
+  };
+  Kind kind = Kind::Opening;
+  double theta = 0.0;
+  int i = -1, j = -1;
+};
+const char* to_string(CompleteMotionEvent::Kind k);
+
+struct CompleteMaxIcs {
+  MaxIcsStatus status = MaxIcsStatus::InvalidInput;
+  std::string message;
+  double max_ics = 0.0;  ///< distance along the unit direction
+  CompleteMotionEvent event;
+  CompleteCage start;    ///< the complete test at the start
+  int steps = 0;         ///< accepted motion steps
+  int evaluations = 0;   ///< jam-margin evaluations
+};
+
+struct CompleteMotionOptions {
+  CompleteOptions cage;
+  /// Relative to the diameter: the event is located to within this travel.
+  double travel_tolerance = 1e-10;
+  /// Relative to the diameter: the largest travel searched.
+  double max_travel = 100.0;
+};
+
+/// The largest travel of disc k along dir keeping the object caged under the complete
+/// criterion (COMPLETE.md section 4). The set of orientation intervals the object can reach is
+/// followed with steps no longer than what the pair and jam margins allow: a step of length D
+/// is taken only if, over the reachable intervals extended to where the jam margin falls below
+/// -D, every pair margin exceeds D / 2 (each margin moves by at most D and D / 2 per unit of
+/// travel). Splits are kept; a merge is seen as the extension reaching an opening.
+CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const CompleteMotionOptions& options = {});
+
+}  // namespace ics::kernel

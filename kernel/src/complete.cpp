@@ -1,0 +1,366 @@
+// The complete caging test of a static configuration: the hole's orientation interval and its ends.
+#include "ics/kernel/complete.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "complete_internal.hpp"
+
+namespace ics::kernel {
+namespace {
+using complete_detail::OffsetSolver;
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// Convex hull (counter-clockwise, no collinear points) by Andrew's monotone chain.
+std::vector<Vec2> convex_hull(std::vector<Vec2> pts) {
+  std::sort(pts.begin(), pts.end(), [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+  std::vector<Vec2> h(2 * pts.size());
+  size_t k = 0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    while (k >= 2 && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  for (size_t i = pts.size() - 1, t = k + 1; i-- > 0;) {
+    while (k >= t && cross(h[k - 1] - h[k - 2], pts[i] - h[k - 2]) <= 0) --k;
+    h[k++] = pts[i];
+  }
+  h.resize(k - 1);
+  return h;
+}
+}  // namespace
+
+const char* to_string(Criterion c) { return c == Criterion::Ics ? "ics" : "complete"; }
+const char* to_string(HoleEnd::Kind k) {
+  switch (k) {
+    case HoleEnd::Kind::Jam: return "jam";
+    case HoleEnd::Kind::Opening: return "opening";
+    case HoleEnd::Kind::Critical: return "critical";
+    case HoleEnd::Kind::None: return "none";
+  }
+  return "?";
+}
+const char* to_string(CompleteStatus s) {
+  switch (s) {
+    case CompleteStatus::Caged: return "caged";
+    case CompleteStatus::Escapes: return "escapes";
+    case CompleteStatus::InvalidInput: return "invalid_input";
+    case CompleteStatus::Collides: return "collides";
+  }
+  return "?";
+}
+const char* to_string(EscapeReason r) {
+  switch (r) {
+    case EscapeReason::None: return "none";
+    case EscapeReason::PairApart: return "pair_apart";
+    case EscapeReason::Triple: return "triple";
+    case EscapeReason::OutsideHole: return "outside_hole";
+    case EscapeReason::Opening: return "opening";
+  }
+  return "?";
+}
+
+CompleteSlices::CompleteSlices(const Scene& scene) {
+  const size_t n = scene.polygon.size();
+  centroid_ = Vec2::Zero();
+  for (const Vec2& v : scene.polygon) centroid_ += v;
+  centroid_ /= static_cast<double>(n);
+  for (const Vec2& v : scene.polygon) poly_.push_back(v - centroid_);
+  for (size_t e = 0; e < n; ++e) {
+    const Vec2 t = (poly_[(e + 1) % n] - poly_[e]).normalized();
+    normals_.push_back(Vec2(t.y(), -t.x()));
+    offsets_.push_back(normals_.back().dot(poly_[e]));
+  }
+  std::vector<Vec2> d;
+  for (const Vec2& a : poly_)
+    for (const Vec2& b : poly_) d.push_back(a - b);
+  diff_ = convex_hull(d);
+  origin_ = to_world(scene.object_pose, centroid_);
+  Vec2 mean = Vec2::Zero();
+  for (int i = 0; i < 3; ++i) discs_[i] = scene.discs[i] - origin_, mean += discs_[i] / 3.0;
+  for (int i = 0; i < 3; ++i) jam_lip_ = std::max(jam_lip_, (discs_[i] - mean).norm());
+  r_ = scene.disc_radius;
+  diam_ = kernel::diameter(poly_);
+}
+
+double CompleteSlices::pair_margin(int i, int j, double theta) const {
+  return r_ - 0.5 * signed_distance(diff_, rotate(-theta, discs_[i] - discs_[j]));
+}
+double CompleteSlices::pair_first_level(int i, int j, double from, double sigma, double level, double length) const {
+  const Vec2 d = discs_[i] - discs_[j];
+  const double rho = d.norm(), ell = 2 * (r_ - level);  // pair_margin = level  <=>  sd(x, P - P) = ell
+  const double tol = 1e-9 * diam_;
+  const double base = std::atan2(d.y(), d.x());          // x(theta) = R(-theta) d has angle base - theta
+  if (rho == 0) return INFINITY;
+  std::vector<Vec2> pts;
+  const size_t m = diff_.size();
+  for (size_t e = 0; e < m; ++e) {
+    const Vec2 a = diff_[e], b = diff_[(e + 1) % m];
+    const Vec2 t = (b - a).normalized(), nrm(t.y(), -t.x());
+    const double h = nrm.dot(a) + ell;  // the offset line n . x = h
+    if (std::abs(h) <= rho) {
+      const double w = std::sqrt(std::max(0.0, rho * rho - h * h));
+      pts.push_back(h * nrm + w * t), pts.push_back(h * nrm - w * t);
+    }
+    if (ell > 0) {  // the circle of radius ell around vertex a meets |x| = rho
+      const double c = a.norm();
+      if (c > 0 && std::abs(rho - ell) <= c && c <= rho + ell) {
+        const double along = (c * c + rho * rho - ell * ell) / (2 * c);
+        const double off = std::sqrt(std::max(0.0, rho * rho - along * along));
+        const Vec2 u = a / c, v(-u.y(), u.x());
+        pts.push_back(along * u + off * v), pts.push_back(along * u - off * v);
+      }
+    }
+  }
+  double best = INFINITY;
+  for (const Vec2& x : pts) {
+    if (std::abs(signed_distance(diff_, x) - ell) > tol) continue;
+    double theta = base - std::atan2(x.y(), x.x());
+    double t = sigma * (theta - from);
+    t = std::fmod(t, 2 * M_PI);
+    if (t < 0) t += 2 * M_PI;
+    if (t <= length) best = std::min(best, t);
+  }
+  return best;
+}
+
+double CompleteSlices::pair_lipschitz(int i, int j) const { return 0.5 * (discs_[i] - discs_[j]).norm(); }
+
+OffsetFit CompleteSlices::fit(double theta, const std::vector<int>& which, const Vec2* hint) const {
+  OffsetSolver solver{poly_, normals_, offsets_, {}, diam_};
+  Vec2 mean = Vec2::Zero();
+  for (int i : which) solver.points.push_back(rotate(-theta, discs_[i])), mean += solver.points.back();
+  OffsetFit f = solver.solve(hint ? rotate(-theta, *hint) : Vec2(mean / static_cast<double>(which.size())));
+  for (auto& c : f.contacts) c.disc = which[c.disc];
+  return f;
+}
+
+double CompleteSlices::jam_margin(double theta, OffsetFit* out, Vec2* hint) const {
+  OffsetFit f = fit(theta, {0, 1, 2}, hint);
+  if (hint) *hint = rotate(theta, f.u);
+  if (out) *out = f;
+  return f.s - r_;
+}
+
+Pose CompleteSlices::scene_pose(const Vec2& tau, double theta) const {
+  const Vec2 t = origin_ + tau - rotate(theta, centroid_);
+  return {t.x(), t.y(), theta};
+}
+
+double CompleteSlices::clearance(const Vec2& tau, double theta) const {
+  double c = INFINITY;
+  for (const Vec2& q : discs_) c = std::min(c, signed_distance(poly_, rotate(-theta, q - tau)) - r_);
+  return c;
+}
+
+bool CompleteSlices::in_hole(const Vec2& tau, double theta) const {
+  const Vec2 u = rotate(-theta, tau);
+  Vec2 p[3];
+  const int pairs[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+  for (int k = 0; k < 3; ++k) {
+    const OffsetFit f = fit(theta, {pairs[k][0], pairs[k][1]});
+    if (!(f.s < r_)) return false;
+    p[k] = f.u;
+  }
+  const double a = cross(p[1] - p[0], u - p[0]), b = cross(p[2] - p[1], u - p[1]), c = cross(p[0] - p[2], u - p[2]);
+  return (a > 0 && b > 0 && c > 0) || (a < 0 && b < 0 && c < 0);
+}
+
+namespace {
+constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+
+struct ScanEnd {
+  HoleEnd end;
+  double jam_at_end = 0.0;
+};
+
+/// Walks from theta0 in direction sigma until the hole closes (jam margin reaches zero) or a pair
+/// separates (pair margin reaches zero), for at most `limit` radians. The pairs' first zero is
+/// found in closed form; the jam margin is followed with steps bounded by its value over its
+/// Lipschitz constant, so no zero is stepped over; near a jam a secant step is taken only when it
+/// lands past the zero (before the pairs' first zero), which is then found by regula falsi.
+ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit, double tol_jam, double tol_pair,
+             int* evaluations) {
+  ScanEnd out;
+  double t_pair = INFINITY;
+  int pair = -1;
+  for (int k = 0; k < 3; ++k) {
+    const double t = sl.pair_first_level(kPairs[k][0], kPairs[k][1], theta0, sigma, tol_pair, limit);
+    if (t < t_pair) t_pair = t, pair = k;
+  }
+  const double end = std::min(t_pair, limit);
+  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
+  Vec2 hint = Vec2::Zero();
+  double t = 0, prev_t = 0, prev_jam = NAN;
+  for (int guard = 0; guard < 1000000; ++guard) {
+    const double theta = theta0 + sigma * t;
+    OffsetFit fit;
+    const double jam = sl.jam_margin(theta, &fit, guard ? &hint : nullptr);
+    if (!guard) hint = rotate(theta, fit.u);
+    ++*evaluations;
+    if (jam <= tol_jam) {
+      out.end.kind = HoleEnd::Kind::Jam;
+      out.end.theta = theta;
+      out.end.contacts = fit.contacts;
+      out.jam_at_end = jam;
+      return out;
+    }
+    if (t >= end) {
+      out.jam_at_end = jam;
+      out.end.theta = theta;
+      if (t_pair > limit) {
+        out.end.kind = HoleEnd::Kind::None;
+        return out;
+      }
+      out.end.kind = jam <= tol_pair ? HoleEnd::Kind::Critical : HoleEnd::Kind::Opening;
+      out.end.i = kPairs[pair][0], out.end.j = kPairs[pair][1];
+      if (out.end.kind == HoleEnd::Kind::Critical) out.end.contacts = fit.contacts;
+      return out;
+    }
+    const double step = jam / lj;
+    if (std::isfinite(prev_jam) && prev_jam > jam && t > prev_t) {
+      const double guess = 1.05 * jam * (t - prev_t) / (prev_jam - jam);
+      if (guess > step && t + guess < end) {
+        OffsetFit f2;
+        Vec2 h2 = hint;
+        const double j2 = sl.jam_margin(theta + sigma * guess, &f2, &h2);
+        ++*evaluations;
+        if (j2 < 0) {  // bracketed: [t, t + guess]
+          double a = 0, fa = jam, b = guess, fb = j2;
+          int side = 0;
+          OffsetFit fm = f2;
+          for (int it = 0; it < 100 && b - a > 1e-15 * (1 + std::abs(theta)); ++it) {
+            const double c = (a * fb - b * fa) / (fb - fa);
+            OffsetFit fc;
+            Vec2 hc = hint;
+            const double jc = sl.jam_margin(theta + sigma * c, &fc, &hc);
+            ++*evaluations;
+            if (std::abs(jc) <= tol_jam) {
+              b = c, fm = fc;
+              break;
+            }
+            if (jc > 0) {
+              a = c, fa = jc;
+              if (side == 1) fb *= 0.5;
+              side = 1;
+            } else {
+              b = c, fb = jc, fm = fc;
+              if (side == -1) fa *= 0.5;
+              side = -1;
+            }
+          }
+          out.end.kind = HoleEnd::Kind::Jam;
+          out.end.theta = theta + sigma * b;
+          out.end.contacts = fm.contacts;
+          return out;
+        }
+      }
+    }
+    prev_t = t, prev_jam = jam;
+    t = std::min(end, t + step);
+  }
+  out.end.kind = HoleEnd::Kind::None;
+  out.end.theta = theta0 + sigma * limit;
+  return out;
+}
+
+/// The smallest pair margin over [lo, hi] (every pair), by bisection on the level with the
+/// closed-form crossings; writes the pair and an orientation where it is attained.
+double min_pair_margin(const CompleteSlices& sl, double lo, double hi, int* pair, double* at) {
+  double best = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    const int i = kPairs[k][0], j = kPairs[k][1];
+    double below = 0, above = std::min(sl.pair_margin(i, j, lo), sl.pair_margin(i, j, hi));
+    // Levels <= below are never reached inside; `above` is reached (at an end).
+    below = std::min(below, above);
+    if (sl.pair_first_level(i, j, lo, +1, below, hi - lo) <= hi - lo) continue;
+    for (int it = 0; it < 60 && above - below > 1e-13 * sl.diameter(); ++it) {
+      const double mid = 0.5 * (below + above);
+      if (sl.pair_first_level(i, j, lo, +1, mid, hi - lo) <= hi - lo || sl.pair_margin(i, j, lo) <= mid) above = mid;
+      else below = mid;
+    }
+    if (above < best) {
+      best = above;
+      *pair = k;
+      const double t = sl.pair_first_level(i, j, lo, +1, above, hi - lo);
+      *at = std::isfinite(t) ? lo + t : (sl.pair_margin(i, j, lo) <= sl.pair_margin(i, j, hi) ? lo : hi);
+    }
+  }
+  return best;
+}
+}  // namespace
+
+CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
+  CompleteCage out;
+  if (auto err = validate_polygon(scene.polygon)) {
+    out.message = err->to_string();
+    return out;
+  }
+  if (!(scene.disc_radius >= 0) || !std::isfinite(scene.disc_radius)) {
+    out.message = "disc_radius: must be finite and >= 0";
+    return out;
+  }
+  const CompleteSlices sl(scene);
+  const double d = sl.diameter();
+  const double tol = options.contact_tolerance * d, crit = options.critical_tolerance * d;
+  const double theta0 = scene.object_pose.theta;
+  if (sl.clearance(Vec2::Zero(), theta0) < -tol) {
+    out.status = CompleteStatus::Collides;
+    out.message = "a disc overlaps the object at its pose";
+    return out;
+  }
+  out.status = CompleteStatus::Escapes;
+  out.lo = out.hi = theta0;
+  for (int k = 0; k < 3; ++k) {
+    if (sl.pair_margin(kPairs[k][0], kPairs[k][1], theta0) <= 0) {
+      out.reason = EscapeReason::PairApart;
+      out.lower.kind = out.upper.kind = HoleEnd::Kind::Opening;
+      out.lower.i = out.upper.i = kPairs[k][0], out.lower.j = out.upper.j = kPairs[k][1];
+      out.message = "the object passes between discs " + std::to_string(kPairs[k][0]) + " and " +
+                    std::to_string(kPairs[k][1]) + " at its orientation";
+      return out;
+    }
+  }
+  OffsetFit fit0;
+  const double jam0 = sl.jam_margin(theta0, &fit0);
+  out.evaluations = 1;
+  if (jam0 < -tol) {
+    out.reason = EscapeReason::Triple;
+    out.message = "no hole at the object's orientation: one translate of the object meets all three discs";
+    return out;
+  }
+  if (jam0 > tol && !sl.in_hole(Vec2::Zero(), theta0)) {
+    out.reason = EscapeReason::OutsideHole;
+    out.message = "the object is outside the discs' hole";
+    return out;
+  }
+  const double two_pi = 2 * M_PI;
+  const ScanEnd up = scan(sl, theta0, +1, two_pi, tol, crit, &out.evaluations);
+  ScanEnd down;
+  if (up.end.kind == HoleEnd::Kind::None) {
+    out.whole_circle = true;
+    down = up;
+    down.end.theta = theta0 - two_pi;
+  } else {
+    down = scan(sl, theta0, -1, two_pi - (up.end.theta - theta0), tol, crit, &out.evaluations);
+  }
+  out.lo = down.end.theta, out.hi = up.end.theta;
+  out.lower = down.end, out.upper = up.end;
+  const bool lower_ok = down.end.kind != HoleEnd::Kind::Opening, upper_ok = up.end.kind != HoleEnd::Kind::Opening;
+  if (lower_ok && upper_ok) {
+    out.status = CompleteStatus::Caged;
+    int pair = 0;
+    out.margin = std::max(0.0, min_pair_margin(sl, out.lo, out.hi, &pair, &out.margin_theta));
+    if (up.end.kind == HoleEnd::Kind::Critical || down.end.kind == HoleEnd::Kind::Critical) out.margin = 0;
+    out.margin_pair = {kPairs[pair][0], kPairs[pair][1]};
+    out.message = out.whole_circle ? "caged: the hole exists at every orientation" : "caged: both ends of the interval are jams";
+  } else {
+    out.reason = EscapeReason::Opening;
+    const ScanEnd& o = upper_ok ? down : up;
+    out.margin = -std::max(0.0, o.jam_at_end);
+    out.message = "escapes: the hole opens between discs " + std::to_string(o.end.i) + " and " + std::to_string(o.end.j) +
+                  " at theta = " + std::to_string(o.end.theta);
+  }
+  return out;
+}
+
+}  // namespace ics::kernel

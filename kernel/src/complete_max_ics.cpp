@@ -1,0 +1,223 @@
+// The complete MaxICS: the largest travel of one disc with the object's component bounded.
+#include <algorithm>
+#include <cmath>
+
+#include "complete_internal.hpp"
+
+namespace ics::kernel {
+
+const char* to_string(CompleteMotionEvent::Kind k) {
+  switch (k) {
+    case CompleteMotionEvent::Kind::Opening: return "opening";
+    case CompleteMotionEvent::Kind::Merge: return "merge";
+    case CompleteMotionEvent::Kind::Vanishes: return "vanishes";
+    case CompleteMotionEvent::Kind::Limit: return "limit";
+  }
+  return "?";
+}
+
+namespace {
+constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
+
+struct Interval {
+  double lo, hi;
+};
+
+/// Result of a walk in theta at fixed travel.
+struct Walk {
+  bool pair_failed = false;  ///< a pair margin came within eta of pair_level
+  int pair = -1;
+  double theta = 0.0;        ///< where the walk stopped
+  bool crossed_gap = false;  ///< the jam margin was negative somewhere along the walk
+};
+
+/// Walks from `from` in direction sigma for at most `length` radians. Fails as soon as a pair
+/// margin is within eta of pair_level; stops (success) where the jam margin is at most
+/// jam_level, when jam_level is finite. Steps never pass a level (Lipschitz bounds).
+Walk walk(const CompleteSlices& sl, double from, double sigma, double length, double pair_level, double jam_level,
+          double eta, int* evaluations) {
+  Walk w;
+  double t_pair = INFINITY;
+  for (int k = 0; k < 3; ++k) {
+    const int i = kPairs[k][0], j = kPairs[k][1];
+    const double t = sl.pair_margin(i, j, from) - pair_level <= eta
+                         ? 0.0
+                         : sl.pair_first_level(i, j, from, sigma, pair_level + eta, length);
+    if (t < t_pair) t_pair = t, w.pair = k;
+  }
+  const double end = std::min(t_pair, length);
+  if (!std::isfinite(jam_level)) {
+    w.pair_failed = t_pair <= length;
+    w.theta = from + sigma * end;
+    return w;
+  }
+  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
+  double t = 0;
+  Vec2 hint = Vec2::Zero();
+  for (int guard = 0; guard < 1000000; ++guard) {
+    const double theta = from + sigma * t;
+    OffsetFit f;
+    const double j = sl.jam_margin(theta, &f, guard ? &hint : nullptr);
+    if (!guard) hint = rotate(theta, f.u);
+    ++*evaluations;
+    if (j < 0) w.crossed_gap = true;
+    if (j - jam_level <= eta) {
+      w.theta = theta;
+      return w;
+    }
+    if (t >= end) break;
+    t = std::min(end, t + (j - jam_level) / lj);
+  }
+  w.pair_failed = t_pair <= length;
+  w.theta = from + sigma * end;
+  return w;
+}
+
+/// The sub-intervals of [a, b] where the jam margin is >= -eta (the hole, within eta).
+std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, double eta, int* evaluations) {
+  std::vector<Interval> out;
+  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
+  double theta = a;
+  bool inside = false;
+  double start = a;
+  Vec2 hint = Vec2::Zero();
+  for (int guard = 0; guard < 1000000 && theta <= b; ++guard) {
+    OffsetFit f;
+    const double j = sl.jam_margin(theta, &f, guard ? &hint : nullptr);
+    if (!guard) hint = rotate(theta, f.u);
+    ++*evaluations;
+    const bool in = j >= -eta;
+    if (in && !inside) start = theta;
+    if (!in && inside) out.push_back({start, theta});
+    inside = in;
+    if (theta >= b) break;
+    theta = std::min(b, theta + std::max(std::abs(j), eta) / lj);
+  }
+  if (inside) out.push_back({start, b});
+  return out;
+}
+
+std::vector<Interval> merged(std::vector<Interval> v) {
+  std::sort(v.begin(), v.end(), [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
+  std::vector<Interval> out;
+  for (const Interval& x : v) {
+    if (!out.empty() && x.lo <= out.back().hi) out.back().hi = std::max(out.back().hi, x.hi);
+    else out.push_back(x);
+  }
+  return out;
+}
+}  // namespace
+
+CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const CompleteMotionOptions& options) {
+  CompleteMaxIcs out;
+  if (k < 0 || k > 2) {
+    out.message = "disc must be 0, 1 or 2";
+    return out;
+  }
+  if (!std::isfinite(dir.x()) || !std::isfinite(dir.y()) || dir.norm() == 0) {
+    out.message = "direction must be finite and non-zero";
+    return out;
+  }
+  out.start = caged(scene, options.cage);
+  out.evaluations = out.start.evaluations;
+  switch (out.start.status) {
+    case CompleteStatus::InvalidInput: out.message = out.start.message; return out;
+    case CompleteStatus::Collides:
+      out.status = MaxIcsStatus::Overlap;
+      out.message = out.start.message;
+      return out;
+    case CompleteStatus::Escapes:
+      out.status = MaxIcsStatus::NotCaged;
+      out.message = "not caged at the start (complete criterion): " + out.start.message;
+      return out;
+    case CompleteStatus::Caged: break;
+  }
+  const Vec2 v = dir.normalized();
+  const double d = kernel::diameter(scene.polygon);
+  const double tol_travel = options.travel_tolerance * d, limit = options.max_travel * d;
+  const double two_pi = 2 * M_PI;
+  std::vector<Interval> reach{{out.start.lo, out.start.hi}};
+  if (out.start.whole_circle) reach = {{scene.object_pose.theta - M_PI, scene.object_pose.theta + M_PI}};
+  double s = 0, step = 0.05 * d;
+  Scene moved = scene;
+  auto slices_at = [&](double travel) {
+    moved.discs[k] = scene.discs[k] + travel * v;
+    return CompleteSlices(moved);
+  };
+  Walk last_fail;
+  bool vanished = false;
+  out.status = MaxIcsStatus::Ok;
+  while (true) {
+    if (s >= limit) {
+      out.max_ics = limit;
+      out.event.kind = CompleteMotionEvent::Kind::Limit;
+      out.message = "still caged after the largest travel searched";
+      return out;
+    }
+    const double D = std::min(step, limit - s);
+    const double eta = 0.05 * D;
+    const CompleteSlices sl = slices_at(s);
+    // Extend each reachable interval to where the jam margin is below -D, checking every pair
+    // margin stays above D / 2 over it.
+    std::vector<Interval> ext;
+    bool ok = true;
+    for (const Interval& I : reach) {
+      const Walk inner = walk(sl, I.lo, +1, I.hi - I.lo, 0.5 * D, -INFINITY, eta, &out.evaluations);
+      if (inner.pair_failed) {
+        ok = false, last_fail = inner;
+        break;
+      }
+      const double room = two_pi - (I.hi - I.lo);
+      const Walk up = walk(sl, I.hi, +1, room, 0.5 * D, -D - eta, eta, &out.evaluations);
+      if (up.pair_failed) {
+        ok = false, last_fail = up;
+        break;
+      }
+      const Walk down = walk(sl, I.lo, -1, room - (up.theta - I.hi), 0.5 * D, -D - eta, eta, &out.evaluations);
+      if (down.pair_failed) {
+        ok = false, last_fail = down;
+        break;
+      }
+      ext.push_back({down.theta, up.theta});
+    }
+    if (ok) {
+      const CompleteSlices next = slices_at(s + D);
+      std::vector<Interval> holes;
+      for (const Interval& E : merged(ext)) {
+        const auto h = holes_in(next, E.lo, E.hi, 0.01 * D, &out.evaluations);
+        holes.insert(holes.end(), h.begin(), h.end());
+      }
+      if (holes.empty()) {
+        ok = false;
+        vanished = true;
+      } else {
+        s += D;
+        reach = merged(holes);
+        ++out.steps;
+        step = 2 * D;
+        continue;
+      }
+    } else {
+      vanished = false;
+    }
+    if (D <= tol_travel) break;
+    step = 0.5 * D;
+  }
+  out.max_ics = s;
+  if (vanished) {
+    out.event.kind = CompleteMotionEvent::Kind::Vanishes;
+    out.event.theta = reach.empty() ? 0 : 0.5 * (reach.front().lo + reach.front().hi);
+    out.message = "the hole shrinks to nothing: the object is squeezed";
+  } else {
+    out.event.kind = last_fail.crossed_gap ? CompleteMotionEvent::Kind::Merge : CompleteMotionEvent::Kind::Opening;
+    out.event.theta = last_fail.theta;
+    out.event.i = kPairs[last_fail.pair][0];
+    out.event.j = kPairs[last_fail.pair][1];
+    out.message = std::string(last_fail.crossed_gap ? "the reachable interval merges with one that opens between discs "
+                                                    : "the object passes between discs ") +
+                  std::to_string(out.event.i) + " and " + std::to_string(out.event.j);
+  }
+  return out;
+}
+
+}  // namespace ics::kernel

@@ -1,0 +1,255 @@
+// The offset fit: the smallest s such that a translate of P offset by s holds two or three points.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "complete_internal.hpp"
+
+namespace ics::kernel {
+namespace {
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+}  // namespace
+
+double signed_distance_feature(const std::vector<Vec2>& polygon, const Vec2& p, bool* vertex, int* index) {
+  const int n = static_cast<int>(polygon.size());
+  double line_max = -INFINITY;
+  int line_arg = 0;
+  double best = INFINITY;
+  int best_e = 0;
+  double best_t = 0.5;
+  for (int e = 0; e < n; ++e) {
+    const Vec2& a = polygon[e];
+    const Vec2 ab = polygon[(e + 1) % n] - a;
+    const double len = ab.norm();
+    const double line = -cross(ab, p - a) / len;  // signed distance to the edge's line, > 0 outside
+    if (line > line_max) line_max = line, line_arg = e;
+    if (line > 0) {
+      const double t = std::clamp((p - a).dot(ab) / (len * len), 0.0, 1.0);
+      const double d = (a + t * ab - p).norm();
+      if (d < best) best = d, best_e = e, best_t = t;
+    }
+  }
+  if (line_max <= 0) {
+    if (vertex) *vertex = false;
+    if (index) *index = line_arg;
+    return line_max;
+  }
+  const bool at_vertex = best_t <= 0.0 || best_t >= 1.0;
+  if (vertex) *vertex = at_vertex;
+  if (index) *index = at_vertex ? (best_t <= 0.0 ? best_e : (best_e + 1) % n) : best_e;
+  return best;
+}
+
+namespace complete_detail {
+
+double OffsetSolver::sd(const Vec2& x, bool* vertex, int* index) const {
+  return signed_distance_feature(poly, x, vertex, index);
+}
+
+double OffsetSolver::objective(const Vec2& u, double stop_above) const {
+  double f = -INFINITY;
+  for (const Vec2& q : points) {
+    f = std::max(f, sd(q - u, nullptr, nullptr));
+    if (f > stop_above) return f;
+  }
+  return f;
+}
+
+void OffsetSolver::add_candidate(const Vec2& u, double s_claim, Best& best) const {
+  if (!std::isfinite(u.x()) || !std::isfinite(u.y())) return;
+  if (s_claim >= best.f) return;  // the optimum's own pieces give s = s*, so it is never skipped
+  const double f = objective(u, best.f);
+  if (f < best.f) best.f = f, best.u = u;
+}
+
+// Solve value_a = value_b = value_c = s for three pieces (edges: n.(q - u) - h, vertices:
+// |q - V - u|). Circles after the first are subtracted from it; what is left is two linear
+// equations in (u, s) and at most one circle.
+void OffsetSolver::solve_triple(const Piece& a, const Piece& b, const Piece& c, Best& best) const {
+  const Piece* pieces[3] = {&a, &b, &c};
+  struct Row {
+    Vec2 a;
+    double beta, gamma;
+  };
+  Row rows[3];
+  int nrows = 0;
+  const Piece* circle = nullptr;
+  Vec2 y0 = Vec2::Zero();
+  for (const Piece* p : pieces) {
+    const Vec2& q = points[p->point];
+    if (!p->vertex) {
+      const Vec2& nrm = normals[p->index];
+      rows[nrows++] = {-nrm, -1.0, offsets[p->index] - nrm.dot(q)};
+    } else if (!circle) {
+      circle = p;
+      y0 = q - poly[p->index];
+    } else {
+      const Vec2 y = q - poly[p->index];
+      rows[nrows++] = {2.0 * (y - y0), 0.0, y.squaredNorm() - y0.squaredNorm()};
+    }
+  }
+  if (!circle) {
+    Eigen::Matrix3d m;
+    Eigen::Vector3d rhs;
+    for (int k = 0; k < 3; ++k) {
+      m.row(k) << rows[k].a.x(), rows[k].a.y(), rows[k].beta;
+      rhs(k) = rows[k].gamma;
+    }
+    const double det = m.determinant();
+    if (std::abs(det) < 1e-14) return;
+    const Eigen::Vector3d x = m.inverse() * rhs;
+    add_candidate(Vec2(x(0), x(1)), x(2), best);
+    return;
+  }
+  // M u = gamma - beta s  =>  u = u0 + s w.
+  const double det = cross(rows[0].a, rows[1].a);
+  if (std::abs(det) < 1e-14 * (rows[0].a.squaredNorm() + rows[1].a.squaredNorm() + 1e-300)) return;
+  auto solve2 = [&](double g0, double g1) {
+    return Vec2((g0 * rows[1].a.y() - g1 * rows[0].a.y()) / det, (rows[0].a.x() * g1 - rows[1].a.x() * g0) / det);
+  };
+  const Vec2 u0 = solve2(rows[0].gamma, rows[1].gamma);
+  const Vec2 w = solve2(-rows[0].beta, -rows[1].beta);
+  const Vec2 p = y0 - u0;
+  // |p - s w|^2 = s^2, s >= 0.
+  const double qa = w.squaredNorm() - 1.0, qb = -2.0 * p.dot(w), qc = p.squaredNorm();
+  auto take = [&](double s) {
+    if (s >= 0 && std::isfinite(s)) add_candidate(u0 + s * w, s, best);
+  };
+  if (std::abs(qa) < 1e-12) {
+    if (qb != 0) take(-qc / qb);
+    return;
+  }
+  const double disc = qb * qb - 4 * qa * qc;
+  if (disc < 0) return;
+  const double sq = std::sqrt(disc);
+  const double r1 = (-qb - std::copysign(sq, qb)) / (2 * qa);
+  take(r1);
+  if (r1 != 0) take(qc / (qa * r1));
+}
+
+// Two pieces of different points whose gradients in u are opposite (the KKT condition with
+// two active constraints): edge-vertex s = (n.(q_i - y) - h) / 2 at u = y + s n; vertex-vertex
+// at the midpoint.
+void OffsetSolver::solve_pair(const Piece& a, const Piece& b, Best& best) const {
+  if (a.point == b.point) return;
+  if (a.vertex && b.vertex) {
+    const Vec2 ya = points[a.point] - poly[a.index], yb = points[b.point] - poly[b.index];
+    add_candidate(0.5 * (ya + yb), 0.5 * (ya - yb).norm(), best);
+    return;
+  }
+  if (!a.vertex && !b.vertex) return;  // parallel edges: a segment of minimisers, ended by a triple
+  const Piece& e = a.vertex ? b : a;
+  const Piece& v = a.vertex ? a : b;
+  const Vec2& nrm = normals[e.index];
+  const Vec2 y = points[v.point] - poly[v.index];
+  const double s = 0.5 * (nrm.dot(points[e.point] - y) - offsets[e.index]);
+  if (s >= 0) add_candidate(y + s * nrm, s, best);
+}
+
+void OffsetSolver::search(const std::vector<Piece>& pieces, Best& best) const {
+  const size_t m = pieces.size();
+  for (size_t i = 0; i < m; ++i)
+    for (size_t j = i + 1; j < m; ++j) {
+      solve_pair(pieces[i], pieces[j], best);
+      for (size_t k = j + 1; k < m; ++k) solve_triple(pieces[i], pieces[j], pieces[k], best);
+    }
+}
+
+std::vector<Piece> OffsetSolver::local_pieces(const Vec2& u) const {
+  const int n = static_cast<int>(poly.size());
+  std::vector<Piece> out;
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    const Vec2 x = points[i] - u;
+    bool vertex = false;
+    int idx = 0;
+    const double d = sd(x, &vertex, &idx);
+    if (d <= 0) {  // inside: the three edges whose lines are nearest
+      int top[3] = {-1, -1, -1};
+      double val[3] = {-INFINITY, -INFINITY, -INFINITY};
+      for (int e = 0; e < n; ++e) {
+        const double v = normals[e].dot(x) - offsets[e];
+        for (int k = 0; k < 3; ++k)
+          if (v > val[k]) {
+            for (int m = 2; m > k; --m) val[m] = val[m - 1], top[m] = top[m - 1];
+            val[k] = v, top[k] = e;
+            break;
+          }
+      }
+      for (int k = 0; k < 3 && k < n; ++k) out.push_back({i, false, top[k]});
+    } else if (vertex) {  // vertex idx: its circle, the two edges meeting there
+      out.push_back({i, true, idx});
+      out.push_back({i, false, (idx + n - 1) % n});
+      out.push_back({i, false, idx});
+    } else {  // edge idx: its line, its two ends
+      out.push_back({i, false, idx});
+      out.push_back({i, true, idx});
+      out.push_back({i, true, (idx + 1) % n});
+    }
+  }
+  return out;
+}
+
+// 0 in the convex hull of the subgradients of the active points' signed distances at u (each
+// subgradient of sd(q - u) in u is minus an outward direction at q - u): u is a minimiser.
+bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const {
+  const int n = static_cast<int>(poly.size());
+  std::vector<double> angles;
+  if (contacts) contacts->clear();
+  for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+    const Vec2 x = points[i] - u;
+    bool vertex = false;
+    int idx = 0;
+    const double d = sd(x, &vertex, &idx);
+    if (d < f - tau) continue;
+    if (d > 0) {
+      for (int v = 0; v < n; ++v) {
+        const Vec2 y = x - poly[v];
+        if (y.norm() <= d + tau) {
+          angles.push_back(std::atan2(y.y(), y.x()));
+          if (contacts && vertex && v == idx) contacts->push_back({i, true, v});
+        }
+      }
+    }
+    for (int e = 0; e < n; ++e) {
+      const double line = normals[e].dot(x) - offsets[e];
+      const double t = (x - poly[e]).dot(poly[(e + 1) % n] - poly[e]) / (poly[(e + 1) % n] - poly[e]).squaredNorm();
+      if (line >= d - tau && (d <= 0 || (t >= -1e-12 && t <= 1 + 1e-12))) {
+        angles.push_back(std::atan2(normals[e].y(), normals[e].x()));
+        if (contacts && !vertex && e == idx) contacts->push_back({i, false, e});
+      }
+    }
+  }
+  if (angles.size() < 2) return false;
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
+  return gap <= M_PI + 1e-9;
+}
+
+OffsetFit OffsetSolver::solve(const Vec2& start) const {
+  const double tau = 1e-10 * scale;
+  Best best;
+  best.u = start;
+  best.f = objective(start, INFINITY);
+  for (int iter = 0; iter < 12; ++iter) {
+    const double before = best.f;
+    search(local_pieces(best.u), best);
+    if (!(best.f < before - 1e-15 * scale)) break;
+  }
+  OffsetFit out;
+  if (!optimal(best.u, best.f, tau, &out.contacts)) {
+    // The local features were not the minimum's: every triple of pieces.
+    std::vector<Piece> all;
+    for (int i = 0; i < static_cast<int>(points.size()); ++i)
+      for (int k = 0; k < static_cast<int>(poly.size()); ++k) all.push_back({i, false, k}), all.push_back({i, true, k});
+    search(all, best);
+    optimal(best.u, best.f, tau, &out.contacts);
+    out.enumerated = true;
+  }
+  out.s = best.f;
+  out.u = best.u;
+  return out;
+}
+
+}  // namespace complete_detail
+}  // namespace ics::kernel

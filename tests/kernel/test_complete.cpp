@@ -1,0 +1,217 @@
+// The complete caging test (kernel/complete.hpp) against independent oracles: a brute-force
+// convex minimisation for the offset fit, flood fills of (x, y, theta) cells, COMPLETE.md's figures.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "flood_cage.hpp"
+#include "ics/kernel/complete.hpp"
+#include "ics/kernel/max_ics.hpp"
+#include "ics/kernel/scene.hpp"
+
+using namespace ics;
+using kernel::Vec2;
+
+namespace {
+/// A random convex polygon: sorted angles on an ellipse, n vertices.
+std::vector<Vec2> random_polygon(std::mt19937& rng, int n) {
+  std::uniform_real_distribution<double> U(0, 1);
+  std::vector<double> a;
+  for (int i = 0; i < n; ++i) a.push_back(2 * M_PI * (i + 0.6 * U(rng)) / n);
+  const double ex = 0.6 + 0.8 * U(rng);
+  std::vector<Vec2> p;
+  for (double t : a) p.push_back(Vec2(ex * std::cos(t), std::sin(t) / ex));
+  return p;
+}
+
+/// Signed distance by the definition: the nearest point of the boundary, sign from the edges.
+double sd_direct(const std::vector<Vec2>& poly, const Vec2& p) {
+  double best = INFINITY;
+  bool inside = true;
+  const size_t n = poly.size();
+  for (size_t i = 0; i < n; ++i) {
+    const Vec2 a = poly[i], e = poly[(i + 1) % n] - a;
+    if (e.x() * (p.y() - a.y()) - e.y() * (p.x() - a.x()) < 0) inside = false;
+    const double t = std::clamp((p - a).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    best = std::min(best, (a + t * e - p).norm());
+  }
+  return inside ? -best : best;
+}
+
+/// min over u of max_i sd(q_i - u, P) by nested golden sections (the function is convex in u,
+/// so its minimum over y is convex in x).
+double brute_offset_fit(const std::vector<Vec2>& poly, const std::vector<Vec2>& q, double box) {
+  auto f = [&](double x, double y) {
+    double m = -INFINITY;
+    for (const Vec2& p : q) m = std::max(m, sd_direct(poly, p - Vec2(x, y)));
+    return m;
+  };
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  auto golden = [&](double lo, double hi, auto&& h) {
+    double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a), fc = h(c), fd = h(d);
+    for (int it = 0; it < 90; ++it) {
+      if (fc < fd) b = d, d = c, fd = fc, c = b - g * (b - a), fc = h(c);
+      else a = c, c = d, fc = fd, d = a + g * (b - a), fd = h(d);
+    }
+    return std::min(fc, fd);
+  };
+  return golden(-box, box, [&](double x) { return golden(-box, box, [&](double y) { return f(x, y); }); });
+}
+
+kernel::Scene random_scene(std::mt19937& rng, int n, double r) {
+  std::uniform_real_distribution<double> U(0, 1);
+  kernel::Scene s;
+  s.polygon = random_polygon(rng, n);
+  s.disc_radius = r;
+  s.object_pose = {0, 0, 0};
+  s.contact_edges = {0, 1, 2};
+  // Discs around the object, at random angles and distances from its boundary.
+  for (int i = 0; i < 3; ++i) {
+    const double a = 2 * M_PI * (i + 0.3 * (U(rng) - 0.5)) / 3;
+    const Vec2 dir(std::cos(a), std::sin(a));
+    double t = 0;
+    while (sd_direct(s.polygon, t * dir) < 0) t += 0.01;
+    s.discs[i] = (t + r + 0.12 * U(rng) * U(rng)) * dir;
+  }
+  return s;
+}
+
+kernel::Scene midpoint_triangle(double r) {
+  kernel::Scene s;
+  s.polygon = {{0, 0}, {1, 0}, {0.5, std::sqrt(3.0) / 2}};
+  s.disc_radius = r;
+  s.object_pose = {0, 0, 0};
+  for (int i = 0; i < 3; ++i)
+    s.discs[i] = 0.5 * (s.polygon[i] + s.polygon[(i + 1) % 3]) - r * kernel::inward_normal(s.polygon, i);
+  return s;
+}
+
+kernel::Scene pentagon() {
+  kernel::Scene s;
+  s.polygon = {{0, 0}, {3, -0.5}, {4, 2}, {2, 3.5}, {-0.5, 2}};
+  s.contact_edges = {0, 2, 4};
+  s.object_pose = {0, 0, 0};
+  const Vec2 from(1.7, 1.3);
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 a = s.polygon[s.contact_edges[i]], b = s.polygon[(s.contact_edges[i] + 1) % 5], e = b - a;
+    s.discs[i] = a + ((from - a).dot(e) / e.squaredNorm()) * e;
+  }
+  return s;
+}
+
+/// The object moved to the centre of the hole at its orientation (a free pose of its component).
+kernel::Scene centred(kernel::Scene s) {
+  const kernel::CompleteSlices sl(s);
+  kernel::OffsetFit f;
+  if (sl.jam_margin(s.object_pose.theta, &f) > 0) {
+    s.object_pose = sl.scene_pose(kernel::rotate(s.object_pose.theta, f.u), s.object_pose.theta);
+  }
+  return s;
+}
+}  // namespace
+
+TEST_CASE("offset fit: the minimum of max_i sd(q_i - u, P) equals a brute-force convex minimisation",
+          "[complete]") {
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<double> U(-1.5, 1.5);
+  int enumerated = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    INFO("trial " << trial);
+    kernel::Scene s;
+    s.polygon = random_polygon(rng, 3 + trial % 8);
+    s.object_pose = {0, 0, 0};
+    for (auto& q : s.discs) q = Vec2(U(rng), U(rng));
+    const kernel::CompleteSlices sl(s);
+    const double theta = 0.37 * trial;
+    for (int m = 2; m <= 3; ++m) {
+      std::vector<int> which = m == 3 ? std::vector<int>{0, 1, 2} : std::vector<int>{trial % 3, (trial + 1) % 3};
+      const kernel::OffsetFit f = sl.fit(theta, which);
+      std::vector<Vec2> q;
+      for (int i : which) q.push_back(kernel::rotate(-theta, sl.discs()[i]));
+      const double brute = brute_offset_fit(sl.polygon(), q, 6.0);
+      CHECK(f.s == Approx(brute).margin(1e-7));
+      // The minimiser attains the value.
+      double at = -INFINITY;
+      for (const Vec2& p : q) at = std::max(at, sd_direct(sl.polygon(), p - f.u));
+      CHECK(at == Approx(f.s).margin(1e-12));
+      enumerated += f.enumerated;
+    }
+  }
+  // The local search is the common path; the full enumeration is the fallback.
+  CHECK(enumerated < 30);
+}
+
+TEST_CASE("complete test: agrees with flood fills of free cells on random scenes", "[complete][oracle]") {
+  std::mt19937 rng(7);
+  int caged = 0, escapes = 0, openings = 0, compared = 0;
+  for (int trial = 0; trial < 80 && compared < 24; ++trial) {
+    const double r = trial % 2 ? 0.0 : 0.08;
+    kernel::Scene s = centred(random_scene(rng, 3 + trial % 5, r));
+    const kernel::CompleteCage c = kernel::caged(s);
+    if (c.status == kernel::CompleteStatus::Collides) continue;
+    // Away from the boundary only: a fill at this resolution cannot decide a margin of 1e-3.
+    if (c.caged() && c.margin < 0.02) continue;
+    const double d = kernel::diameter(s.polygon);
+    const oracle::FloodResult f = oracle::flood_cage(s, 2e-3 * d, 900, 1.5 * d + 1.0, 4000000);
+    if (f.verdict == oracle::FloodVerdict::Unknown) continue;
+    INFO("trial " << trial << ": " << c.message);
+    CHECK(c.caged() == (f.verdict == oracle::FloodVerdict::Caged));
+    ++compared;
+    (c.caged() ? caged : escapes)++;
+    openings += c.reason == kernel::EscapeReason::Opening;
+  }
+  CHECK(compared >= 20);
+  CHECK(caged >= 5);
+  CHECK(openings >= 3);  // escapes through an end of the interval, not only at the start orientation
+}
+
+TEST_CASE("complete test: COMPLETE.md section 5, caged at 0.98x and escaping at 1.02x the complete MaxICS",
+          "[complete]") {
+  struct Case {
+    const char* name;
+    kernel::Scene scene;
+    int disc;
+    Vec2 dir;
+    double complete;
+  };
+  const std::vector<Case> cases{
+      {"unit triangle, midpoints, disc 1 along (0, 1)", midpoint_triangle(0), 1, {0, 1}, 0.39614},
+      {"pentagon, disc 0 along (1, -2)", pentagon(), 0, {1, -2}, 0.56278},
+      {"pentagon, disc 2 along (-1, 1)", pentagon(), 2, {-1, 1}, 0.97101},
+      {"unit triangle, r = 1/10, disc 1 along (0, 1)", midpoint_triangle(0.1), 1, {0, 1}, 0.42848},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    for (double f : {0.98, 1.02}) {
+      kernel::Scene s = c.scene;
+      s.discs[c.disc] += f * c.complete * c.dir.normalized();
+      const kernel::CompleteCage r = kernel::caged(centred(s));
+      INFO("at " << f << ": " << r.message << " [" << r.lo << ", " << r.hi << "]");
+      CHECK(r.caged() == (f < 1));
+    }
+  }
+}
+
+TEST_CASE("complete MaxICS: COMPLETE.md section 5's figures", "[complete]") {
+  struct Case {
+    const char* name;
+    kernel::Scene scene;
+    int disc;
+    Vec2 dir;
+    double ics, complete;
+  };
+  const std::vector<Case> cases{
+      {"unit triangle, midpoints, disc 1 along (0, 1)", midpoint_triangle(0), 1, {0, 1}, 0.39614, 0.39614},
+      {"pentagon, disc 0 along (1, -2)", pentagon(), 0, {1, -2}, 0.47932, 0.56278},
+      {"pentagon, disc 2 along (-1, 1)", pentagon(), 2, {-1, 1}, 0.89496, 0.97101},
+      {"unit triangle, r = 1/10, disc 1 along (0, 1)", midpoint_triangle(0.1), 1, {0, 1}, 0.37564, 0.42848},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    const kernel::CompleteMaxIcs m = kernel::max_ics_complete(centred(c.scene), c.disc, c.dir);
+    INFO(m.message << ", steps " << m.steps << ", evaluations " << m.evaluations);
+    REQUIRE(m.status == kernel::MaxIcsStatus::Ok);
+    CHECK(m.max_ics == Approx(c.complete).epsilon(2e-5));
+  }
+}
