@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "complete_internal.hpp"
 
@@ -175,9 +176,7 @@ struct ScanEnd {
 
 /// Walks from theta0 in direction sigma until the hole closes (jam margin reaches zero) or a pair
 /// separates (pair margin reaches zero), for at most `limit` radians. The pairs' first zero is
-/// found in closed form; the jam margin is followed with steps bounded by its value over its
-/// Lipschitz constant, so no zero is stepped over; near a jam a secant step is taken only when it
-/// lands past the zero (before the pairs' first zero), which is then found by regula falsi.
+/// found in closed form, the jam margin's by walk_jam up to it.
 ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit, double tol_jam, double tol_pair,
              int* evaluations) {
   ScanEnd out;
@@ -188,78 +187,23 @@ ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit
     if (t < t_pair) t_pair = t, pair = k;
   }
   const double end = std::min(t_pair, limit);
-  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
-  Vec2 hint = Vec2::Zero();
-  double t = 0, prev_t = 0, prev_jam = NAN;
-  for (int guard = 0; guard < 1000000; ++guard) {
-    const double theta = theta0 + sigma * t;
-    OffsetFit fit;
-    const double jam = sl.jam_margin(theta, &fit, guard ? &hint : nullptr);
-    if (!guard) hint = rotate(theta, fit.u);
-    ++*evaluations;
-    if (jam <= tol_jam) {
-      out.end.kind = HoleEnd::Kind::Jam;
-      out.end.theta = theta;
-      out.end.contacts = fit.contacts;
-      out.jam_at_end = jam;
-      return out;
-    }
-    if (t >= end) {
-      out.jam_at_end = jam;
-      out.end.theta = theta;
-      if (t_pair > limit) {
-        out.end.kind = HoleEnd::Kind::None;
-        return out;
-      }
-      out.end.kind = jam <= tol_pair ? HoleEnd::Kind::Critical : HoleEnd::Kind::Opening;
-      out.end.i = kPairs[pair][0], out.end.j = kPairs[pair][1];
-      if (out.end.kind == HoleEnd::Kind::Critical) out.end.contacts = fit.contacts;
-      return out;
-    }
-    const double step = jam / lj;
-    if (std::isfinite(prev_jam) && prev_jam > jam && t > prev_t) {
-      const double guess = 1.05 * jam * (t - prev_t) / (prev_jam - jam);
-      if (guess > step && t + guess < end) {
-        OffsetFit f2;
-        Vec2 h2 = hint;
-        const double j2 = sl.jam_margin(theta + sigma * guess, &f2, &h2);
-        ++*evaluations;
-        if (j2 < 0) {  // bracketed: [t, t + guess]
-          double a = 0, fa = jam, b = guess, fb = j2;
-          int side = 0;
-          OffsetFit fm = f2;
-          for (int it = 0; it < 100 && b - a > 1e-15 * (1 + std::abs(theta)); ++it) {
-            const double c = (a * fb - b * fa) / (fb - fa);
-            OffsetFit fc;
-            Vec2 hc = hint;
-            const double jc = sl.jam_margin(theta + sigma * c, &fc, &hc);
-            ++*evaluations;
-            if (std::abs(jc) <= tol_jam) {
-              b = c, fm = fc;
-              break;
-            }
-            if (jc > 0) {
-              a = c, fa = jc;
-              if (side == 1) fb *= 0.5;
-              side = 1;
-            } else {
-              b = c, fb = jc, fm = fc;
-              if (side == -1) fa *= 0.5;
-              side = -1;
-            }
-          }
-          out.end.kind = HoleEnd::Kind::Jam;
-          out.end.theta = theta + sigma * b;
-          out.end.contacts = fm.contacts;
-          return out;
-        }
-      }
-    }
-    prev_t = t, prev_jam = jam;
-    t = std::min(end, t + step);
+  const complete_detail::JamWalk w = complete_detail::walk_jam(sl, theta0, sigma, end, 0.0, tol_jam, 1.0, evaluations);
+  if (std::isfinite(w.t)) {
+    out.end.kind = HoleEnd::Kind::Jam;
+    out.end.theta = theta0 + sigma * w.t;
+    out.end.contacts = w.fit.contacts;
+    out.jam_at_end = w.value;
+    return out;
   }
-  out.end.kind = HoleEnd::Kind::None;
-  out.end.theta = theta0 + sigma * limit;
+  out.jam_at_end = w.value;
+  out.end.theta = theta0 + sigma * end;
+  if (t_pair > limit) {
+    out.end.kind = HoleEnd::Kind::None;
+    return out;
+  }
+  out.end.kind = w.value <= tol_pair ? HoleEnd::Kind::Critical : HoleEnd::Kind::Opening;
+  out.end.i = kPairs[pair][0], out.end.j = kPairs[pair][1];
+  if (out.end.kind == HoleEnd::Kind::Critical) out.end.contacts = w.fit.contacts;
   return out;
 }
 
@@ -301,7 +245,15 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
   }
   const CompleteSlices sl(scene);
   const double d = sl.diameter();
-  const double tol = options.contact_tolerance * d, crit = options.critical_tolerance * d;
+  // The scene's own rounding: its coordinates are doubles, so distances computed from them are
+  // uncertain by a few units in the last place of the largest one (an exact grasp written at an
+  // offset of 1e6 overlaps by ~1e-10).
+  double magnitude = std::max(std::abs(scene.object_pose.x), std::abs(scene.object_pose.y));
+  for (const Vec2& q : scene.discs) magnitude = std::max({magnitude, std::abs(q.x()), std::abs(q.y())});
+  for (const Vec2& v : scene.polygon) magnitude = std::max(magnitude, v.norm() + sl.origin().norm());
+  const double rounding = 16 * std::numeric_limits<double>::epsilon() * magnitude;
+  const double tol = std::max(options.contact_tolerance * d, rounding);
+  const double crit = std::max(options.critical_tolerance * d, rounding);
   const double theta0 = scene.object_pose.theta;
   if (sl.clearance(Vec2::Zero(), theta0) < -tol) {
     out.status = CompleteStatus::Collides;

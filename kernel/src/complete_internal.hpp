@@ -41,3 +41,26 @@ struct OffsetSolver {
 };
 
 }  // namespace ics::kernel::complete_detail
+
+namespace ics::kernel::complete_detail {
+
+/// A walk in theta along the jam margin: the first t in [0, length] where
+/// sign * jam_margin(from + sigma t) - level <= eta.
+struct JamWalk {
+  double t = INFINITY;        ///< infinity: not within length
+  double value = 0.0;         ///< sign * jam margin there (or at the end of the walk)
+  OffsetFit fit;              ///< the offset fit there
+  bool went_negative = false; ///< the jam margin was negative somewhere along the walk
+};
+
+/// Steps are the margin to the level over the Lipschitz constant, so no crossing is stepped over;
+/// two accelerations: a secant step that lands past the level brackets the crossing (regula
+/// falsi), and where the steps fall below 1e-6 rad (a shallow well of the margin, the thin necks
+/// of COMPLETE.md section 3) the well is bracketed by doubling and its minimum found by golden
+/// section; the walk jumps over it when that minimum stays above the level. The second is a
+/// numerical judgement (a well with two minima in 1e-6 rad could hide a crossing), documented in
+/// docs/math.md; the exact path does not rely on it.
+JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
+                 double sign, int* evaluations);
+
+}  // namespace ics::kernel::complete_detail

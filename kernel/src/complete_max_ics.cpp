@@ -51,22 +51,12 @@ Walk walk(const CompleteSlices& sl, double from, double sigma, double length, do
     w.theta = from + sigma * end;
     return w;
   }
-  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
-  double t = 0;
-  Vec2 hint = Vec2::Zero();
-  for (int guard = 0; guard < 1000000; ++guard) {
-    const double theta = from + sigma * t;
-    OffsetFit f;
-    const double j = sl.jam_margin(theta, &f, guard ? &hint : nullptr);
-    if (!guard) hint = rotate(theta, f.u);
-    ++*evaluations;
-    if (j < 0) w.crossed_gap = true;
-    if (j - jam_level <= eta) {
-      w.theta = theta;
-      return w;
-    }
-    if (t >= end) break;
-    t = std::min(end, t + (j - jam_level) / lj);
+  const complete_detail::JamWalk j =
+      complete_detail::walk_jam(sl, from, sigma, end, jam_level, eta, 1.0, evaluations);
+  w.crossed_gap = j.went_negative;
+  if (std::isfinite(j.t)) {
+    w.theta = from + sigma * j.t;
+    return w;
   }
   w.pair_failed = t_pair <= length;
   w.theta = from + sigma * end;
@@ -76,22 +66,21 @@ Walk walk(const CompleteSlices& sl, double from, double sigma, double length, do
 /// The sub-intervals of [a, b] where the jam margin is >= -eta (the hole, within eta).
 std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, double eta, int* evaluations) {
   std::vector<Interval> out;
-  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
   double theta = a;
-  bool inside = false;
+  bool inside = sl.jam_margin(a) >= -eta;
+  ++*evaluations;
   double start = a;
-  Vec2 hint = Vec2::Zero();
-  for (int guard = 0; guard < 1000000 && theta <= b; ++guard) {
-    OffsetFit f;
-    const double j = sl.jam_margin(theta, &f, guard ? &hint : nullptr);
-    if (!guard) hint = rotate(theta, f.u);
-    ++*evaluations;
-    const bool in = j >= -eta;
-    if (in && !inside) start = theta;
-    if (!in && inside) out.push_back({start, theta});
-    inside = in;
-    if (theta >= b) break;
-    theta = std::min(b, theta + std::max(std::abs(j), eta) / lj);
+  for (int guard = 0; guard < 100000 && theta < b; ++guard) {
+    // Inside: to where the margin falls to -2 eta; outside: to where it climbs back to -eta
+    // (walk_jam stops where sign * margin <= level + tolerance).
+    const complete_detail::JamWalk w = inside
+        ? complete_detail::walk_jam(sl, theta, +1, b - theta, -2.5 * eta, 0.5 * eta, 1.0, evaluations)
+        : complete_detail::walk_jam(sl, theta, +1, b - theta, 0.5 * eta, 0.5 * eta, -1.0, evaluations);
+    if (!std::isfinite(w.t)) break;
+    theta += std::max(w.t, 1e-15);
+    if (inside) out.push_back({start, theta});
+    else start = theta;
+    inside = !inside;
   }
   if (inside) out.push_back({start, b});
   return out;

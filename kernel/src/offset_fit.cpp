@@ -231,13 +231,15 @@ OffsetFit OffsetSolver::solve(const Vec2& start) const {
   Best best;
   best.u = start;
   best.f = objective(start, INFINITY);
-  for (int iter = 0; iter < 12; ++iter) {
+  OffsetFit out;
+  bool done = false;
+  for (int iter = 0; iter < 12 && !done; ++iter) {
     const double before = best.f;
     search(local_pieces(best.u), best);
-    if (!(best.f < before - 1e-15 * scale)) break;
+    done = optimal(best.u, best.f, tau, &out.contacts);
+    if (!done && !(best.f < before - 1e-15 * scale)) break;
   }
-  OffsetFit out;
-  if (!optimal(best.u, best.f, tau, &out.contacts)) {
+  if (!done) {
     // The local features were not the minimum's: every triple of pieces.
     std::vector<Piece> all;
     for (int i = 0; i < static_cast<int>(points.size()); ++i)

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "flood_cage.hpp"
+#include "oracle.hpp"
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/kernel/scene.hpp"
@@ -214,4 +215,72 @@ TEST_CASE("complete MaxICS: COMPLETE.md section 5's figures", "[complete]") {
     REQUIRE(m.status == kernel::MaxIcsStatus::Ok);
     CHECK(m.max_ics == Approx(c.complete).epsilon(2e-5));
   }
+}
+
+namespace {
+/// A random direction that releases disc k from an immobilizing grasp: (R n_k) . v < 0.
+Vec2 releasing_direction(std::mt19937& rng, const kernel::Scene& s, int k) {
+  std::uniform_real_distribution<double> U(-M_PI / 2 + 0.2, M_PI / 2 - 0.2);
+  const Vec2 out = -kernel::rotate(s.object_pose.theta, kernel::inward_normal(s.polygon, s.contact_edges[k]));
+  return kernel::rotate(U(rng), out);
+}
+}  // namespace
+
+TEST_CASE("complete criterion is never stricter than the paper's: complete MaxICS >= ICS MaxICS", "[complete][property]") {
+  std::mt19937 rng(1213);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int compared = 0, longer = 0;
+  for (int trial = 0; compared < 24 && trial < 200; ++trial) {
+    kernel::Scene s;
+    s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 10);
+    s.object_pose = {U(rng), U(rng), M_PI * U(rng)};
+    const double r = trial % 2 ? 0.0 : 0.03;
+    if (!oracle::random_immobilizing_grasp(rng, s, r)) continue;
+    const int k = static_cast<int>(rng() % 3);
+    const Vec2 dir = releasing_direction(rng, s, k);
+    const kernel::MaxIcsResult ics = kernel::max_ics(s, k, dir);
+    if (ics.status != kernel::MaxIcsStatus::Ok) continue;
+    INFO("trial " << trial << ", n = " << s.polygon.size() << ", r = " << r);
+    // The immobilizing start is caged with a one-point interval.
+    const kernel::CompleteCage start = kernel::caged(s);
+    REQUIRE(start.caged());
+    CHECK(start.hi - start.lo < 1e-6);
+    // Wherever the ICS criterion holds, the complete one does.
+    kernel::Scene half = s;
+    half.discs[k] += 0.5 * ics.max_ics * dir.normalized();
+    CHECK(kernel::caged(centred(half)).caged());
+    const kernel::CompleteMaxIcs c = kernel::max_ics_complete(s, k, dir);
+    INFO(c.message);
+    REQUIRE(c.status == kernel::MaxIcsStatus::Ok);
+    // Equal where the ICS criterion is tight (its event is a pair event): to the travel tolerance.
+    CHECK(c.max_ics >= ics.max_ics - 1e-9 * kernel::diameter(s.polygon));
+    longer += c.max_ics > ics.max_ics * 1.01;
+    ++compared;
+  }
+  CHECK(compared == 24);
+  CHECK(longer > 0);  // the criterion is sufficient only: some motions go further
+}
+
+TEST_CASE("complete MaxICS: the same after rigid motions and scalings of the scene", "[complete][invariance]") {
+  const kernel::Scene base = centred(pentagon());
+  const kernel::CompleteMaxIcs ref = kernel::max_ics_complete(base, 0, Vec2(1, -2));
+  REQUIRE(ref.status == kernel::MaxIcsStatus::Ok);
+  for (double scale : {1e-3, 1.0, 1e3})
+    for (double offset : {0.0, 1e6}) {
+      const double turn = 0.7;
+      kernel::Scene s = base;
+      const Vec2 shift(offset, -0.5 * offset);
+      for (auto& v : s.polygon) v *= scale;
+      s.disc_radius *= scale;
+      const Vec2 t0(s.object_pose.x, s.object_pose.y);
+      s.object_pose = {0, 0, s.object_pose.theta + turn};
+      const Vec2 t = kernel::rotate(turn, scale * t0) + shift;
+      s.object_pose.x = t.x(), s.object_pose.y = t.y();
+      for (int i = 0; i < 3; ++i) s.discs[i] = kernel::rotate(turn, scale * base.discs[i]) + shift;
+      INFO("scale " << scale << ", offset " << offset);
+      const kernel::CompleteMaxIcs m = kernel::max_ics_complete(s, 0, kernel::rotate(turn, Vec2(1, -2)));
+      REQUIRE(m.status == kernel::MaxIcsStatus::Ok);
+      CHECK(m.max_ics / scale == Approx(ref.max_ics).epsilon(offset > 0 && scale < 1 ? 1e-4 : 1e-7));
+      CHECK(m.event.kind == ref.event.kind);
+    }
 }

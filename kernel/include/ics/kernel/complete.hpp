@@ -66,7 +66,8 @@ const char* to_string(EscapeReason r);
 
 struct CompleteOptions {
   /// Relative to the polygon's diameter: overlaps below this count as touching; a jam margin
-  /// within it of zero is a jam (an immobilizing start has a one-point interval).
+  /// within it of zero is a jam (an immobilizing start has a one-point interval). Never below
+  /// the scene's own rounding, 16 units in the last place of its largest coordinate.
   double contact_tolerance = kDefaultOverlapTolerance;
   /// Relative to the diameter: a pair margin and a jam margin both within it of zero at an end
   /// make that end Critical.

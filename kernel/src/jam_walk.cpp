@@ -1,0 +1,114 @@
+// Walks along the jam margin in theta: the first crossing of a level, with Lipschitz steps.
+#include <algorithm>
+#include <cmath>
+
+#include "complete_internal.hpp"
+
+namespace ics::kernel::complete_detail {
+
+JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
+                 double sign, int* evaluations) {
+  JamWalk w;
+  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
+  Vec2 hint = Vec2::Zero();
+  bool have_hint = false;
+  auto g = [&](double t, OffsetFit* fit) {
+    OffsetFit f;
+    Vec2 h = hint;
+    const double j = sl.jam_margin(from + sigma * t, &f, have_hint ? &h : nullptr);
+    ++*evaluations;
+    if (j < 0) w.went_negative = true;
+    if (fit) *fit = f;
+    return sign * j;
+  };
+  auto found = [&](double t, double v, const OffsetFit& f) {
+    w.t = t, w.value = v, w.fit = f;
+    return w;
+  };
+  // The first crossing in a bracket [a, b] with g(a) - level > eta >= g(b) - level: regula falsi
+  // (Illinois) on g - level.
+  auto bracketed = [&](double a, double fa, double b, double fb, OffsetFit fit_b) {
+    int side = 0;
+    for (int it = 0; it < 200 && b - a > 1e-15 * (1 + std::abs(from) + b); ++it) {
+      const double c = std::clamp((a * (fb - level) - b * (fa - level)) / (fb - fa), a, b);
+      OffsetFit fc;
+      const double gc = g(c, &fc);
+      if (gc - level <= eta) {
+        b = c, fb = gc, fit_b = fc;
+        if (gc - level >= -eta) break;
+        if (side == -1) fa = level + 0.5 * (fa - level);
+        side = -1;
+      } else {
+        a = c, fa = gc;
+        if (side == 1) fb = level + 0.5 * (fb - level);
+        side = 1;
+      }
+    }
+    return found(b, fb, fit_b);
+  };
+  double t = 0, prev_t = NAN, prev_v = NAN, crawl = 0;
+  for (int guard = 0; guard < 1000000; ++guard) {
+    OffsetFit fit;
+    const double v = g(t, &fit);
+    hint = rotate(from + sigma * t, fit.u), have_hint = true;
+    if (v - level <= eta) return found(t, v, fit);
+    if (t >= length) {
+      w.value = v, w.fit = fit;
+      return w;
+    }
+    const double step = (v - level) / lj;
+    if (std::isfinite(prev_v) && v < prev_v) {
+      const double guess = 1.05 * (v - level) * (t - prev_t) / (prev_v - v);
+      if (guess > step && t + guess <= length) {
+        OffsetFit f2;
+        const double v2 = g(t + guess, &f2);
+        if (v2 - level <= eta) return bracketed(t, v, t + guess, v2, f2);
+      }
+    }
+    if (step < 1e-6 && length - t > step) {
+      // Crawling: probe ahead. Rising: check the midpoint and jump (the next probe twice as far).
+      // Falling: a shallow well; bracket it by doubling until the margin climbs back to v, then
+      // find its minimum by golden section and jump over it if that stays above the level.
+      double h = std::min(std::max(64 * step, crawl), length - t);
+      OffsetFit fh;
+      double vh = g(t + h, &fh);
+      if (vh - level <= eta) return bracketed(t, v, t + h, vh, fh);
+      if (vh >= v) {
+        OffsetFit fm;
+        const double vm = g(t + 0.5 * h, &fm);
+        if (vm - level <= eta) return bracketed(t, v, t + 0.5 * h, vm, fm);
+        crawl = 2 * h;
+      } else {
+        while (vh < v && t + h < length) {
+          h = std::min(2 * h, length - t);
+          vh = g(t + h, &fh);
+          if (vh - level <= eta) return bracketed(t, v, t + h, vh, fh);
+        }
+        const double gr = (std::sqrt(5.0) - 1) / 2;
+        double a = t, b = t + h, c = b - gr * (b - a), d = a + gr * (b - a);
+        OffsetFit fc, fd;
+        double vc = g(c, &fc), vd = g(d, &fd);
+        for (int it = 0; it < 30; ++it) {
+          if (vc - level <= eta) return bracketed(t, v, c, vc, fc);
+          if (vd - level <= eta) return bracketed(t, v, d, vd, fd);
+          if (vc < vd) b = d, d = c, vd = vc, fd = fc, c = b - gr * (b - a), vc = g(c, &fc);
+          else a = c, c = d, vc = vd, fc = fd, d = a + gr * (b - a), vd = g(d, &fd);
+        }
+        crawl = h;
+      }
+      if (t + h >= length) {
+        w.value = vh, w.fit = fh;
+        return w;
+      }
+      prev_t = NAN, prev_v = NAN;
+      t = t + h;
+      continue;
+    }
+    crawl = 0;
+    prev_t = t, prev_v = v;
+    t = std::min(length, t + step);
+  }
+  return w;
+}
+
+}  // namespace ics::kernel::complete_detail
