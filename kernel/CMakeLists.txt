@@ -8,7 +8,8 @@ add_library(ics_kernel
   src/offset_fit.cpp
   src/complete.cpp
   src/complete_max_ics.cpp
-  src/jam_walk.cpp)
+  src/jam_walk.cpp
+  src/escape.cpp)
 add_library(ics::kernel ALIAS ics_kernel)
 target_include_directories(ics_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(ics_kernel PUBLIC Eigen3::Eigen)

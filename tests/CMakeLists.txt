@@ -1,5 +1,5 @@
 # Catch2 tests, one file per unit, mirroring the modules; oracles live in tests/support.
-add_library(ics_test_support STATIC support/oracle.cpp support/hp_oracle.cpp support/flood_cage.cpp)
+add_library(ics_test_support STATIC support/oracle.cpp support/hp_oracle.cpp support/flood_cage.cpp support/path_check.cpp)
 target_include_directories(ics_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ics_test_support PUBLIC ics::kernel ics::io quadmath)
 
@@ -16,7 +16,8 @@ ics_test(test_kernel
   kernel/test_cage.cpp
   kernel/test_max_ics.cpp
   kernel/test_complete_notes.cpp
-  kernel/test_complete.cpp)
+  kernel/test_complete.cpp
+  kernel/test_escape.cpp)
 ics_test(test_io io/test_number.cpp io/test_scene_io.cpp io/test_hostile.cpp)
 ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp planner/test_approach.cpp planner/test_frame.cpp
   planner/test_plan_check.cpp)

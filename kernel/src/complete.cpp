@@ -233,6 +233,14 @@ double min_pair_margin(const CompleteSlices& sl, double lo, double hi, int* pair
 }
 }  // namespace
 
+double scene_rounding(const Scene& scene) {
+  double magnitude = std::max(std::abs(scene.object_pose.x), std::abs(scene.object_pose.y));
+  for (const Vec2& q : scene.discs) magnitude = std::max({magnitude, std::abs(q.x()), std::abs(q.y())});
+  double reach = 0;
+  for (const Vec2& v : scene.polygon) reach = std::max(reach, v.norm());
+  return 16 * std::numeric_limits<double>::epsilon() * (magnitude + reach);
+}
+
 CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
   CompleteCage out;
   if (auto err = validate_polygon(scene.polygon)) {
@@ -245,13 +253,7 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
   }
   const CompleteSlices sl(scene);
   const double d = sl.diameter();
-  // The scene's own rounding: its coordinates are doubles, so distances computed from them are
-  // uncertain by a few units in the last place of the largest one (an exact grasp written at an
-  // offset of 1e6 overlaps by ~1e-10).
-  double magnitude = std::max(std::abs(scene.object_pose.x), std::abs(scene.object_pose.y));
-  for (const Vec2& q : scene.discs) magnitude = std::max({magnitude, std::abs(q.x()), std::abs(q.y())});
-  for (const Vec2& v : scene.polygon) magnitude = std::max(magnitude, v.norm() + sl.origin().norm());
-  const double rounding = 16 * std::numeric_limits<double>::epsilon() * magnitude;
+  const double rounding = scene_rounding(scene);
   const double tol = std::max(options.contact_tolerance * d, rounding);
   const double crit = std::max(options.critical_tolerance * d, rounding);
   const double theta0 = scene.object_pose.theta;

@@ -91,6 +91,11 @@ struct CompleteCage {
   bool caged() const { return status == CompleteStatus::Caged; }
 };
 
+/// The scene's own rounding: 16 units in the last place of its largest coordinate (distances
+/// computed from double coordinates are uncertain by that much; an exact grasp written at an
+/// offset of 1e6 overlaps by ~1e-10).
+double scene_rounding(const Scene& scene);
+
 /// The complete test of a static configuration, r >= 0.
 CompleteCage caged(const Scene& scene, const CompleteOptions& options = {});
 

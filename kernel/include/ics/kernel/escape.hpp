@@ -1,0 +1,51 @@
+// Escape witnesses: an explicit collision-free path of object poses out of a configuration that is not caged.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "ics/kernel/complete.hpp"
+
+namespace ics::kernel {
+
+enum class EscapeStatus {
+  Found,         ///< path is set: it starts at the object's pose and ends three diameters away
+  Caged,         ///< the complete test says caged: no escape exists
+  NotFound,      ///< not caged, but no path passed the check at the resolutions tried
+  InvalidInput,  ///< the scene fails validation
+  Collides,      ///< a disc overlaps the object at its pose
+};
+const char* to_string(EscapeStatus s);
+
+struct EscapeOptions {
+  CompleteOptions cage;
+  /// The path ends with the object's centroid at least this many diameters from where it starts.
+  double distance = 3.0;
+  /// Relative to the diameter: every pose of the path keeps at least this clearance from every
+  /// disc (a strictly free path; the start itself may be in contact).
+  double min_clearance = 1e-9;
+};
+
+struct EscapePath {
+  EscapeStatus status = EscapeStatus::InvalidInput;
+  std::string message;
+  EscapeReason reason = EscapeReason::None;  ///< from the complete test
+  CompleteCage cage;                          ///< the complete test of the configuration
+  /// Scene poses; the object moves linearly in (x, y, theta) between consecutive ones.
+  std::vector<Pose> path;
+  double clearance = 0.0;  ///< smallest clearance along the path after its first segment (which may leave a contact)
+  double length = 0.0;     ///< travel of the centroid along the path
+};
+
+/// The smallest clearance (distance minus r, negative when a disc overlaps) of the object moving
+/// linearly from pose a to pose b: stepping by the clearance over the largest speed of a point
+/// of the object, so a collision between steps is not missed; stops early below `stop_below`.
+double segment_clearance(const Scene& scene, const Pose& a, const Pose& b, double stop_below = -INFINITY);
+
+/// An escape path: through the hole to an opening end of the object's orientation interval,
+/// then out between the separated pair, or straight out at the object's orientation when there
+/// is no hole around it; every segment checked by segment_clearance (a grid search in the slice
+/// is the fallback of the last leg).
+EscapePath escape_path(const Scene& scene, const EscapeOptions& options = {});
+
+}  // namespace ics::kernel
