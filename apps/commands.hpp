@@ -42,6 +42,7 @@ void add_planner_commands(CLI::App& app, std::function<int()>& action);
 void add_certify_commands(CLI::App& app, std::function<int()>& action);
 void add_bench_command(CLI::App& app, std::function<int()>& action);
 void add_view_command(CLI::App& app, std::function<int()>& action);
+void add_complete_commands(CLI::App& app, std::function<int()>& action);
 /// The plan's verdict from the floating-point kernel (with its tolerance).
 std::string fp_plan_verdict(const io::PlanSpec& plan);
 

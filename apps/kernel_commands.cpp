@@ -12,6 +12,7 @@
 #include "ics/io/error.hpp"
 #include "ics/io/scene_io.hpp"
 #include "plan_pictures.hpp"
+#include "ics/kernel/complete.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/frame.hpp"
 #include "pictures.hpp"
@@ -226,6 +227,48 @@ int run_maxics(const std::string& path, int disc, const std::string& dir_text, b
   return 0;
 }
 
+/// MaxICS under the complete criterion (floating point), in the object's frame like run_maxics.
+int run_complete_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, double tol) {
+  k::Scene local;
+  double scale = 1;
+  load_kernel_scene(path, tol, &local, &scale);
+  const auto d = parse_tuple(dir_text, 2, "--dir");
+  const k::Vec2 dir(d[0], d[1]);
+  if (disc < 0 || disc > 2) throw UsageError("--disc: must be 0, 1 or 2");
+  k::CompleteMotionOptions opts;
+  opts.cage.contact_tolerance = std::max(tol, 1e-12);
+  const k::CompleteMaxIcs r = k::max_ics_complete(local, disc, dir, opts);
+  switch (r.status) {
+    case k::MaxIcsStatus::Ok: break;
+    case k::MaxIcsStatus::NotCaged:
+    case k::MaxIcsStatus::Overlap: throw io::InputError("discs", r.message);
+    default: throw UsageError(r.message);
+  }
+  const k::MaxIcsResult ics = k::max_ics(local, disc, dir, k::KernelOptions{tol});
+  if (as_json) {
+    json j;
+    j["max_ics"] = r.max_ics * scale;
+    j["criterion"] = "complete";
+    j["event"] = {{"kind", k::to_string(r.event.kind)}, {"theta", r.event.theta}};
+    if (r.event.i >= 0) j["event"]["pair"] = {r.event.i, r.event.j};
+    j["event"]["description"] = r.message;
+    j["disc"] = disc;
+    j["dir"] = {dir.normalized().x(), dir.normalized().y()};
+    j["start_interval"] = {r.start.lo, r.start.hi};
+    if (ics.status == k::MaxIcsStatus::Ok) j["ics_max_ics"] = ics.max_ics * scale;
+    j["arithmetic"] = "double";
+    j["steps"] = r.steps;
+    print_json(j);
+  } else {
+    std::printf("MaxICS = %.12g (complete criterion)\n", r.max_ics * scale);
+    std::printf("event: %s at theta = %.10g\n", r.message.c_str(), r.event.theta);
+    if (ics.status == k::MaxIcsStatus::Ok)
+      std::printf("the paper's criterion: %.12g (%+.2f%%)\n", ics.max_ics * scale,
+                  100.0 * (r.max_ics / ics.max_ics - 1));
+  }
+  return 0;
+}
+
 int run_curves(const std::string& path, int disc, const std::string& dir_text, const std::string& out, double tol,
                bool force) {
   const k::Scene s = load_kernel_scene(path, tol);
@@ -314,7 +357,7 @@ CLI::Validator tolerance_check() {
 
 void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
-    std::string scene, dir, out = "curves.svg", demo_out = "demo-out";
+    std::string scene, dir, out = "curves.svg", demo_out = "demo-out", criterion = "ics";
     int disc = 0, digits = 30;
     bool json = false, exact = false, force = false, exact_only = false;
     double tol = k::kDefaultOverlapTolerance, radius = 0.0;
@@ -332,8 +375,16 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   mx->add_option("--digits", o->digits, "significant digits of the exact value (default 30)");
   mx->add_flag("--exact-only", o->exact_only,
                "with --exact: Sturm sequences over exact numbers only (no interval filter and MPFI refinement first)");
+  mx->add_option("--criterion", o->criterion,
+                 "ics (the paper's, sufficient only; default) or complete (can the object get away at all)")
+      ->check(CLI::IsMember({"ics", "complete"}));
   mx->callback([o, &action] {
     action = [o] {
+      if (o->criterion == "complete") {
+        if (o->exact)
+          throw UsageError("--criterion complete: only in floating point so far (the exact complete MaxICS is not built)");
+        return run_complete_maxics(o->scene, o->disc, o->dir, o->json, o->tol);
+      }
       return o->exact ? run_exact_maxics(o->scene, o->disc, o->dir, o->json, o->digits, o->exact_only)
                       : run_maxics(o->scene, o->disc, o->dir, o->json, o->tol);
     };

@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   ics::apps::add_certify_commands(app, action);
   ics::apps::add_bench_command(app, action);
   ics::apps::add_view_command(app, action);
+  ics::apps::add_complete_commands(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

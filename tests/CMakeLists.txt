@@ -49,3 +49,5 @@ add_test(NAME cli_figures_render COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/fi
          ${CMAKE_SOURCE_DIR}/data)
 set_tests_properties(cli_figures_render PROPERTIES TIMEOUT 600)
 add_test(NAME cli_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/schemas.sh $<TARGET_FILE:ics> ${CMAKE_SOURCE_DIR})
+add_test(NAME cli_complete_criterion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/complete.sh $<TARGET_FILE:ics>
+         ${CMAKE_SOURCE_DIR}/data)
