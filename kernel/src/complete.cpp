@@ -126,18 +126,24 @@ double CompleteSlices::pair_first_level(int i, int j, double from, double sigma,
 
 double CompleteSlices::pair_lipschitz(int i, int j) const { return 0.5 * (discs_[i] - discs_[j]).norm(); }
 
-OffsetFit CompleteSlices::fit(double theta, const std::vector<int>& which, const Vec2* hint) const {
+OffsetFit CompleteSlices::fit(double theta, const std::vector<int>& which, const FitHint* hint) const {
   OffsetSolver solver{poly_, normals_, offsets_, {}, diam_};
   Vec2 mean = Vec2::Zero();
   for (int i : which) solver.points.push_back(rotate(-theta, discs_[i])), mean += solver.points.back();
-  OffsetFit f = solver.solve(hint ? rotate(-theta, *hint) : Vec2(mean / static_cast<double>(which.size())));
+  std::vector<complete_detail::Piece> basis;
+  if (hint && hint->set)
+    for (const FeatureContact& c : hint->basis)
+      for (size_t k = 0; k < which.size(); ++k)
+        if (which[k] == c.disc) basis.push_back({static_cast<int>(k), c.vertex, c.index});
+  OffsetFit f = solver.solve(hint && hint->set ? rotate(-theta, hint->tau) : Vec2(mean / static_cast<double>(which.size())),
+                             basis.empty() ? nullptr : &basis);
   for (auto& c : f.contacts) c.disc = which[c.disc];
   return f;
 }
 
-double CompleteSlices::jam_margin(double theta, OffsetFit* out, Vec2* hint) const {
+double CompleteSlices::jam_margin(double theta, OffsetFit* out, FitHint* hint) const {
   OffsetFit f = fit(theta, {0, 1, 2}, hint);
-  if (hint) *hint = rotate(theta, f.u);
+  if (hint) *hint = {rotate(theta, f.u), f.contacts, true};
   if (out) *out = f;
   return f.s - r_;
 }
@@ -207,26 +213,32 @@ ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit
   return out;
 }
 
-/// The smallest pair margin over [lo, hi] (every pair), by bisection on the level with the
-/// closed-form crossings; writes the pair and an orientation where it is attained.
+/// The smallest pair margin over [lo, hi] (every pair); writes the pair and where. A pair margin
+/// is r - sd(x, P - P) / 2 with x = R(-theta)(Q_i - Q_j) on a circle; sd along the circle is
+/// largest only where x points along an edge normal of P - P (an edge's line) or away from one
+/// of its vertices (a vertex's distance): those orientations and the two ends are the candidates.
 double min_pair_margin(const CompleteSlices& sl, double lo, double hi, int* pair, double* at) {
   double best = INFINITY;
+  const std::vector<Vec2>& diff = sl.difference_body();
   for (int k = 0; k < 3; ++k) {
     const int i = kPairs[k][0], j = kPairs[k][1];
-    double below = 0, above = std::min(sl.pair_margin(i, j, lo), sl.pair_margin(i, j, hi));
-    // Levels <= below are never reached inside; `above` is reached (at an end).
-    below = std::min(below, above);
-    if (sl.pair_first_level(i, j, lo, +1, below, hi - lo) <= hi - lo) continue;
-    for (int it = 0; it < 60 && above - below > 1e-13 * sl.diameter(); ++it) {
-      const double mid = 0.5 * (below + above);
-      if (sl.pair_first_level(i, j, lo, +1, mid, hi - lo) <= hi - lo || sl.pair_margin(i, j, lo) <= mid) above = mid;
-      else below = mid;
+    const Vec2 d = sl.discs()[i] - sl.discs()[j];
+    const double base = std::atan2(d.y(), d.x());
+    std::vector<double> cand{lo, hi};
+    const size_t m = diff.size();
+    for (size_t e = 0; e < m; ++e) {
+      const Vec2 t = diff[(e + 1) % m] - diff[e];
+      for (const Vec2& dir : {Vec2(t.y(), -t.x()), Vec2(-diff[e])}) {
+        // x(theta) has angle base - theta: theta = base - angle(dir) + 2 pi k inside [lo, hi].
+        double th = base - std::atan2(dir.y(), dir.x());
+        th = lo + std::fmod(th - lo, 2 * M_PI);
+        if (th < lo) th += 2 * M_PI;
+        if (th <= hi) cand.push_back(th);
+      }
     }
-    if (above < best) {
-      best = above;
-      *pair = k;
-      const double t = sl.pair_first_level(i, j, lo, +1, above, hi - lo);
-      *at = std::isfinite(t) ? lo + t : (sl.pair_margin(i, j, lo) <= sl.pair_margin(i, j, hi) ? lo : hi);
+    for (double th : cand) {
+      const double v = sl.pair_margin(i, j, th);
+      if (v < best) best = v, *pair = k, *at = th;
     }
   }
   return best;

@@ -37,7 +37,8 @@ struct OffsetSolver {
   void search(const std::vector<Piece>& pieces, Best& best) const;
   std::vector<Piece> local_pieces(const Vec2& u) const;
   bool optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const;
-  OffsetFit solve(const Vec2& start) const;
+  /// From `start`; `basis`, when given, is tried first (the previous fit's, in a walk).
+  OffsetFit solve(const Vec2& start, const std::vector<Piece>* basis = nullptr) const;
 };
 
 }  // namespace ics::kernel::complete_detail

@@ -10,12 +10,11 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
                  double sign, int* evaluations) {
   JamWalk w;
   const double lj = std::max(sl.jam_lipschitz(), 1e-300);
-  Vec2 hint = Vec2::Zero();
-  bool have_hint = false;
+  FitHint hint;
   auto g = [&](double t, OffsetFit* fit) {
     OffsetFit f;
-    Vec2 h = hint;
-    const double j = sl.jam_margin(from + sigma * t, &f, have_hint ? &h : nullptr);
+    FitHint h = hint;
+    const double j = sl.jam_margin(from + sigma * t, &f, &h);
     ++*evaluations;
     if (j < 0) w.went_negative = true;
     if (fit) *fit = f;
@@ -50,7 +49,7 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
   for (int guard = 0; guard < 1000000; ++guard) {
     OffsetFit fit;
     const double v = g(t, &fit);
-    hint = rotate(from + sigma * t, fit.u), have_hint = true;
+    hint = {rotate(from + sigma * t, fit.u), fit.contacts, true};
     if (v - level <= eta) return found(t, v, fit);
     if (t >= length) {
       w.value = v, w.fit = fit;

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "complete_internal.hpp"
 
@@ -226,18 +227,50 @@ bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<Feat
   return gap <= M_PI + 1e-9;
 }
 
-OffsetFit OffsetSolver::solve(const Vec2& start) const {
+OffsetFit OffsetSolver::solve(const Vec2& start, const std::vector<Piece>* basis) const {
   const double tau = 1e-10 * scale;
   Best best;
   best.u = start;
   best.f = objective(start, INFINITY);
   OffsetFit out;
   bool done = false;
+  if (basis && (basis->size() == 2 || basis->size() == 3)) {
+    Best b;
+    if (basis->size() == 3) solve_triple((*basis)[0], (*basis)[1], (*basis)[2], b);
+    else solve_pair((*basis)[0], (*basis)[1], b);
+    if (b.f < INFINITY && optimal(b.u, b.f, tau, &out.contacts)) {
+      out.s = b.f;
+      out.u = b.u;
+      return out;
+    }
+  }
   for (int iter = 0; iter < 12 && !done; ++iter) {
     const double before = best.f;
     search(local_pieces(best.u), best);
     done = optimal(best.u, best.f, tau, &out.contacts);
     if (!done && !(best.f < before - 1e-15 * scale)) break;
+  }
+  if (!done) {
+    // Wider: every feature within two of the nearest, for each point.
+    const int n = static_cast<int>(poly.size());
+    std::vector<Piece> wide;
+    for (int i = 0; i < static_cast<int>(points.size()); ++i) {
+      bool vertex = false;
+      int idx = 0;
+      sd(points[i] - best.u, &vertex, &idx);
+      for (int o = -2; o <= 2; ++o) {
+        wide.push_back({i, false, ((idx + o) % n + n) % n});
+        wide.push_back({i, true, ((idx + o) % n + n) % n});
+      }
+    }
+    std::sort(wide.begin(), wide.end(), [](const Piece& a, const Piece& b) {
+      return std::tie(a.point, a.vertex, a.index) < std::tie(b.point, b.vertex, b.index);
+    });
+    wide.erase(std::unique(wide.begin(), wide.end(), [](const Piece& a, const Piece& b) {
+      return a.point == b.point && a.vertex == b.vertex && a.index == b.index;
+    }), wide.end());
+    search(wide, best);
+    done = optimal(best.u, best.f, tau, &out.contacts);
   }
   if (!done) {
     // The local features were not the minimum's: every triple of pieces.

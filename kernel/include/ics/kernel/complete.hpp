@@ -31,6 +31,14 @@ struct OffsetFit {
   bool enumerated = false;               ///< the local search failed its optimality check
 };
 
+/// Where a walk in theta was: the last minimiser (a translation, world frame of the slices)
+/// and its basis; the next fit tries that basis first.
+struct FitHint {
+  Vec2 tau = Vec2::Zero();
+  std::vector<FeatureContact> basis;
+  bool set = false;
+};
+
 /// The end of an orientation interval of the hole.
 struct HoleEnd {
   enum class Kind {
@@ -107,10 +115,10 @@ class CompleteSlices {
   /// r - sd(R(-theta)(Q_i - Q_j), P - P) / 2: > 0 iff the C-obstacles of i and j meet.
   double pair_margin(int i, int j, double theta) const;
   /// s*(theta) - r (OffsetFit of the three discs): >= 0 iff there is no common point.
-  /// `hint`, when given, is a translation near the minimiser (the previous one of a walk in
-  /// theta: the search starts there) and receives this one's.
-  double jam_margin(double theta, OffsetFit* fit = nullptr, Vec2* hint = nullptr) const;
-  OffsetFit fit(double theta, const std::vector<int>& discs, const Vec2* hint = nullptr) const;
+  /// `hint`, when set, is the previous fit of a walk in theta (its basis is tried first, the
+  /// search starts at its minimiser); it receives this one's.
+  double jam_margin(double theta, OffsetFit* fit = nullptr, FitHint* hint = nullptr) const;
+  OffsetFit fit(double theta, const std::vector<int>& discs, const FitHint* hint = nullptr) const;
   /// The first t in [0, length] with pair_margin(i, j, from + sigma t) = level, or infinity:
   /// in closed form, where the circle of R(-theta)(Q_i - Q_j) meets the offset boundary of P - P
   /// (lines of its edges, circles of its vertices). A touch counts as a crossing.
@@ -119,6 +127,7 @@ class CompleteSlices {
   double pair_lipschitz(int i, int j) const;
   double jam_lipschitz() const { return jam_lip_; }
   const std::vector<Vec2>& polygon() const { return poly_; }        ///< centred at its centroid
+  const std::vector<Vec2>& difference_body() const { return diff_; } ///< P - P, counter-clockwise
   const std::array<Vec2, 3>& discs() const { return discs_; }        ///< relative to origin()
   Vec2 origin() const { return origin_; }                            ///< world point of the centroid at the scene pose
   Vec2 centroid() const { return centroid_; }                        ///< object frame

@@ -1,0 +1,114 @@
+// The complete criterion's cost: the static test, the complete MaxICS against the ICS one, escape paths.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "flood_cage.hpp"
+#include "ics/kernel/escape.hpp"
+#include "ics/kernel/max_ics.hpp"
+#include "oracle.hpp"
+
+using namespace ics::kernel;
+
+namespace {
+struct Instance {
+  Scene scene;
+  int k;
+  Vec2 dir;
+};
+
+/// 3..12-gons, random immobilizing grasps (r = 0 and 0.03), releasing directions (seeded): 48.
+const std::vector<Instance>& instances() {
+  static const std::vector<Instance> pool = [] {
+    std::mt19937 rng(1213);
+    std::uniform_real_distribution<double> U(-1, 1), A(-M_PI / 2 + 0.2, M_PI / 2 - 0.2);
+    std::vector<Instance> out;
+    while (out.size() < 48) {
+      Scene s;
+      s.polygon = ics::oracle::random_convex_polygon(rng, 3 + static_cast<int>(out.size()) % 10);
+      s.object_pose = {U(rng), U(rng), M_PI * U(rng)};
+      if (!ics::oracle::random_immobilizing_grasp(rng, s, out.size() % 2 ? 0.0 : 0.03)) continue;
+      const int k = static_cast<int>(rng() % 3);
+      const Vec2 outward = -rotate(s.object_pose.theta, inward_normal(s.polygon, s.contact_edges[k]));
+      if (max_ics(s, k, rotate(A(rng), outward)).status != MaxIcsStatus::Ok) continue;
+      out.push_back({s, k, rotate(A(rng), outward)});
+    }
+    return out;
+  }();
+  return pool;
+}
+
+/// The same grasps loosened halfway to their ICS MaxICS (a static configuration with a hole).
+const std::vector<Scene>& loosened() {
+  static const std::vector<Scene> pool = [] {
+    std::vector<Scene> out;
+    for (const Instance& in : instances()) {
+      const MaxIcsResult m = max_ics(in.scene, in.k, in.dir);
+      if (m.status != MaxIcsStatus::Ok) continue;
+      Scene s = in.scene;
+      s.discs[in.k] += 0.5 * m.max_ics * in.dir.normalized();
+      out.push_back(s);
+    }
+    return out;
+  }();
+  return pool;
+}
+}  // namespace
+
+static void BM_CompleteCagedStatic(benchmark::State& state) {
+  const auto& pool = loosened();
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(caged(pool[i++ % pool.size()]).margin);
+}
+BENCHMARK(BM_CompleteCagedStatic)->Unit(benchmark::kMicrosecond);
+
+static void BM_MaxIcsIcsCriterion(benchmark::State& state) {
+  const auto& pool = instances();
+  size_t i = 0;
+  for (auto _ : state) {
+    const Instance& in = pool[i++ % pool.size()];
+    benchmark::DoNotOptimize(max_ics(in.scene, in.k, in.dir).max_ics);
+  }
+}
+BENCHMARK(BM_MaxIcsIcsCriterion)->Unit(benchmark::kMicrosecond);
+
+/// The whole pool per iteration (the per-instance cost varies by 100x: merges through necks).
+static void BM_MaxIcsCompleteCriterion48(benchmark::State& state) {
+  const auto& pool = instances();
+  for (auto _ : state)
+    for (const Instance& in : pool) benchmark::DoNotOptimize(max_ics_complete(in.scene, in.k, in.dir).max_ics);
+}
+BENCHMARK(BM_MaxIcsCompleteCriterion48)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+/// The sampling-based alternative on the same static configurations: a flood fill of
+/// (x, y, theta) cells at 2e-3 of the diameter and 900 orientations.
+static void BM_CompleteFloodFillOracle(benchmark::State& state) {
+  const auto& pool = loosened();
+  size_t i = 0;
+  for (auto _ : state) {
+    Scene s = pool[i++ % 4];
+    const CompleteSlices sl(s);
+    OffsetFit f;
+    if (sl.jam_margin(s.object_pose.theta, &f) > 0) s.object_pose = sl.scene_pose(rotate(s.object_pose.theta, f.u), s.object_pose.theta);
+    const double d = diameter(s.polygon);
+    benchmark::DoNotOptimize(ics::oracle::flood_cage(s, 2e-3 * d, 900, 1.5 * d + 1.0, 4000000).cells);
+  }
+}
+BENCHMARK(BM_CompleteFloodFillOracle)->Unit(benchmark::kMillisecond)->Iterations(4);
+
+static void BM_EscapePath(benchmark::State& state) {
+  static const std::vector<Scene> pool = [] {
+    std::vector<Scene> out;
+    for (const Instance& in : instances()) {
+      const CompleteMaxIcs m = max_ics_complete(in.scene, in.k, in.dir);
+      if (m.status != MaxIcsStatus::Ok || out.size() >= 8) continue;
+      Scene s = in.scene;
+      s.discs[in.k] += 1.05 * m.max_ics * in.dir.normalized();
+      if (escape_path(s).status == EscapeStatus::Found) out.push_back(s);
+    }
+    return out;
+  }();
+  size_t i = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(escape_path(pool[i++ % pool.size()]).path.size());
+}
+BENCHMARK(BM_EscapePath)->Unit(benchmark::kMillisecond);
