@@ -312,7 +312,7 @@ nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bo
   json rows = json::array();
   if (print) {
     std::printf("MaxICS of the paper's grasp (unit equilateral triangle, midpoint contacts, r = %g):\n", radius);
-    std::printf("  %-5s %-28s %-12s %s\n", "disc", "direction", "MaxICS", "event");
+    std::printf("  %-5s %-28s %-12s %-12s %s\n", "disc", "direction", "MaxICS", "complete", "event (paper's criterion)");
   }
   for (int i = 0; i < 3; ++i) {
     const k::Vec2 n = k::inward_normal(s.polygon, s.contact_edges[i]);
@@ -321,6 +321,8 @@ nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bo
       if (j != i) dirs.push_back({"inward normal of disc " + std::to_string(j), k::inward_normal(s.polygon, j)});
     for (const auto& [name, dir] : dirs) {
       const k::MaxIcsResult r = k::max_ics(s, i, dir);
+      // The complete criterion (can the object get away at all), in floating point.
+      const k::CompleteMaxIcs c = k::max_ics_complete(s, i, dir);
       json row{{"disc", i}, {"direction", name}, {"dir", {dir.x(), dir.y()}}};
       if (r.status == k::MaxIcsStatus::Ok) {
         row["max_ics"] = r.max_ics;
@@ -329,10 +331,13 @@ nlohmann::ordered_json kernel_demo(double radius, const std::string& out_dir, bo
         row["max_ics"] = nullptr;
         row["status"] = k::to_string(r.status);
       }
+      row["complete_max_ics"] = c.status == k::MaxIcsStatus::Ok ? json(c.max_ics) : json(nullptr);
+      if (c.status == k::MaxIcsStatus::Ok) row["complete_event"] = k::to_string(c.event.kind);
       rows.push_back(row);
       if (print)
-        std::printf("  %-5d %-28s %-12s %s\n", i, name.c_str(),
+        std::printf("  %-5d %-28s %-12s %-12s %s\n", i, name.c_str(),
                     r.status == k::MaxIcsStatus::Ok ? std::to_string(r.max_ics).c_str() : "-",
+                    c.status == k::MaxIcsStatus::Ok ? std::to_string(c.max_ics).c_str() : "-",
                     r.status == k::MaxIcsStatus::Ok ? describe_event(s, r).c_str() : k::to_string(r.status));
     }
   }
