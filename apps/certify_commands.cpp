@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "ics/certify/batch.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "ics/io/plan_io.hpp"
@@ -140,6 +141,23 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
 }  // namespace
 
 namespace {
+/// Many plans: one JSON Lines record per plan on stdout, in input order; the worst exit status.
+int run_certify_batch(const std::vector<std::string>& paths, int threads, bool exact_only) {
+  ce::CertifyOptions options;
+  options.exact_only = exact_only;
+  const auto records = ce::certify_files(paths, threads, options, [](const ce::BatchRecord& r) {
+    json j{{"file", r.file}, {"verdict", r.verdict}};
+    j["first_failure"] = r.first_failure ? json(*r.first_failure) : json(nullptr);
+    j["steps"] = r.steps;
+    j["seconds"] = r.seconds;
+    if (!r.error.empty()) j["error"] = r.error;
+    j["exit_status"] = r.exit_status;
+    std::printf("%s\n", j.dump().c_str());
+    std::fflush(stdout);
+  });
+  return ce::batch_exit_status(records);
+}
+
 int run_explain(const std::string& path, bool as_json) {
   const io::JsonValue doc = io::parse_json(io::read_file(path));
   const bool is_plan = doc.type == io::JsonValue::Type::Object && doc.find("format");
@@ -164,19 +182,30 @@ int run_explain(const std::string& path, bool as_json) {
 void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
     std::string plan;
+    std::vector<std::string> plans;
     bool json = false, fp = false, strict_poses = false, exact_only = false;
+    int jobs = 1;
   };
   auto o = std::make_shared<Opts>();
   auto* c = app.add_subcommand("certify", "decide exactly whether a plan keeps the object caged at every instant");
-  c->add_option("plan", o->plan, "plan file (ics-plan/1)")->required();
+  c->add_option("plan", o->plans, "plan file(s) (ics-plan/1); several: one JSON Lines record per plan")->required();
+  c->add_option("-j,--jobs", o->jobs, "with several plans: certify N at a time, on N threads (default 1)")
+      ->check(CLI::Range(1, 256));
   c->add_flag("--json", o->json, "print one JSON object");
   c->add_flag("--fp", o->fp, "also make the checks in floating point and report where they differ");
   c->add_flag("--strict-poses", o->strict_poses, "fail (exit 1) when a recorded object_pose is outside the exact cage");
   c->add_flag("--exact-only", o->exact_only,
               "decide every step on the exact path (no interval filter first): the reference, and slower");
   c->footer("Exit status: 0 certified, 3 critical (caged with zero margin), 1 refuted (or, with --strict-poses, a "
-            "recorded pose outside the cage), 2 invalid input.");
-  c->callback([o, &action] { action = [o] { return run_certify(o->plan, o->json, o->fp, o->strict_poses, o->exact_only); }; });
+            "recorded pose outside the cage), 2 invalid input; with several plans the worst of them (invalid, "
+            "refuted, critical, certified).");
+  c->callback([o, &action] {
+    action = [o] {
+      if (o->plans.size() == 1) return run_certify(o->plans[0], o->json, o->fp, o->strict_poses, o->exact_only);
+      if (o->fp || o->strict_poses) throw UsageError("--fp and --strict-poses: with one plan only");
+      return run_certify_batch(o->plans, o->jobs, o->exact_only);
+    };
+  });
 
   auto* x = app.add_subcommand("explain", "report, exactly, every degeneracy of a scene or a plan");
   x->add_option("input", o->plan, "scene or plan file")->required();

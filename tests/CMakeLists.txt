@@ -51,3 +51,5 @@ set_tests_properties(cli_figures_render PROPERTIES TIMEOUT 600)
 add_test(NAME cli_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/schemas.sh $<TARGET_FILE:ics> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_complete_criterion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/complete.sh $<TARGET_FILE:ics>
          ${CMAKE_SOURCE_DIR}/data)
+add_test(NAME cli_batch_certify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:ics>
+         ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
