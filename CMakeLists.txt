@@ -55,3 +55,22 @@ if(ICS_BUILD_BENCHMARKS AND ICS_BUILD_TESTS)
   find_package(benchmark REQUIRED)
   add_subdirectory(benchmarks)
 endif()
+
+# `cmake --install build --prefix P`: the libraries, their public headers, the tool, and a CMake
+# package (find_package(ics) gives ics::kernel, ics::io, ics::planner, ics::certify, ics::view).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS ics_kernel ics_io ics_planner ics_certify ics_view EXPORT icsTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(module kernel io planner certify view)
+  install(DIRECTORY ${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endforeach()
+if(ICS_BUILD_APPS)
+  install(TARGETS ics RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+install(EXPORT icsTargets NAMESPACE ics:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ics)
+configure_package_config_file(cmake/icsConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/icsConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ics)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/icsConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/icsConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/icsConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ics)

@@ -7,6 +7,8 @@ add_library(ics_certify
   src/interval_filter.cpp src/exact_step.cpp src/cross_check.cpp src/mpfi_interval.cpp
   src/approach_check.cpp src/plan_walk.cpp src/exact_max_ics.cpp src/explain.cpp src/batch.cpp)
 add_library(ics::certify ALIAS ics_certify)
-target_include_directories(ics_certify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ics_certify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:include>)
+set_target_properties(ics_certify PROPERTIES EXPORT_NAME certify)
 find_package(Threads REQUIRED)
 target_link_libraries(ics_certify PUBLIC ics::io PRIVATE CGAL::CGAL ${MPFI_LIBRARY} Threads::Threads)

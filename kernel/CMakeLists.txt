@@ -11,5 +11,7 @@ add_library(ics_kernel
   src/jam_walk.cpp
   src/escape.cpp)
 add_library(ics::kernel ALIAS ics_kernel)
-target_include_directories(ics_kernel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(ics_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                             $<INSTALL_INTERFACE:include>)
+set_target_properties(ics_kernel PROPERTIES EXPORT_NAME kernel)
 target_link_libraries(ics_kernel PUBLIC Eigen3::Eigen)

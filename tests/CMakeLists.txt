@@ -53,3 +53,6 @@ add_test(NAME cli_complete_criterion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cl
          ${CMAKE_SOURCE_DIR}/data)
 add_test(NAME cli_batch_certify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:ics>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
+add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer.sh ${CMAKE_BINARY_DIR}
+         ${CMAKE_SOURCE_DIR})
+set_tests_properties(cmake_package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
