@@ -146,7 +146,7 @@ int run_certify_batch(const std::vector<std::string>& paths, int threads, bool e
   ce::CertifyOptions options;
   options.exact_only = exact_only;
   const auto records = ce::certify_files(paths, threads, options, [](const ce::BatchRecord& r) {
-    json j{{"file", r.file}, {"verdict", r.verdict}};
+    json j{{"version", ICS_VERSION}, {"file", r.file}, {"verdict", r.verdict}};
     j["first_failure"] = r.first_failure ? json(*r.first_failure) : json(nullptr);
     j["steps"] = r.steps;
     j["seconds"] = r.seconds;

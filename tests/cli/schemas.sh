@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The JSON Schemas in schemas/ accept every scene and plan file the project ships or writes and
-# the reports `ics certify --json` prints, and reject structurally wrong files.
+# the JSON the tool prints (certify reports, maxics, caged, escape, batch records, errors), and
+# reject structurally wrong files.
 set -u
 ics="$1"; root="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -19,6 +20,21 @@ for p in "$root/data/isosceles-symmetric-plan.json" "$root/tests/cli/cases/plan-
   "$ics" certify "$p" --json --fp --strict-poses > "$tmp/report-fp-$b.json"
   "$ics" certify "$p" --json --exact-only > "$tmp/report-exact-$b.json"
 done
+# The other JSON the tool prints: maxics (three ways), caged, escape, batch records, errors.
+"$ics" maxics "$root/data/pentagon-loose.json" --disc 0 --dir 1,-2 --json > "$tmp/out-maxics-fp.json"
+"$ics" maxics "$root/data/rational-triangle.json" --disc 0 --dir 0,-1 --exact --json > "$tmp/out-maxics-exact.json"
+"$ics" maxics "$root/data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --json > "$tmp/out-maxics-complete.json"
+"$ics" caged "$root/data/pentagon-loose.json" --json > "$tmp/out-caged-yes.json"
+cat > "$tmp/loose.json" <<'JSON'
+{"polygon": [[0, 0], [2, 0], [2.5, 1.2], [1, 2], [-0.5, 1.1]], "disc_radius": "0.1",
+ "object_pose": ["0.3", "-0.2", "0.25"], "contact_edges": [0, 2, 3],
+ "discs": [[1.2, -0.55], [2.75, 1.9], [-0.3, 1.9]]}
+JSON
+"$ics" caged "$tmp/loose.json" --json > "$tmp/out-caged-no.json"
+"$ics" escape "$tmp/loose.json" --json > "$tmp/out-escape-found.json"
+"$ics" escape "$root/data/pentagon-loose.json" --json > "$tmp/out-escape-caged.json"
+"$ics" certify "$root/tests/cli/cases/plan-certified.json" "$root/tests/cli/cases/plan-refuted.json" /nonexistent.json -j 2 > "$tmp/out-batch.jsonl" 2> /dev/null
+"$ics" maxics /nonexistent.json --disc 0 --dir 1,0 --json > "$tmp/out-error.json" 2> /dev/null
 "$py" - "$root/schemas" "$root" "$tmp" <<'PY'
 import glob, json, os, sys, warnings
 warnings.simplefilter("ignore")
@@ -58,6 +74,15 @@ for f in sorted(glob.glob(os.path.join(tmp, "plan-*.json"))):
     expect(plan, f, True)
 for f in sorted(glob.glob(os.path.join(tmp, "report-*.json"))):
     expect(report, f, True)
+for name, schema in [("maxics-fp", "maxics"), ("maxics-exact", "maxics"), ("maxics-complete", "maxics"),
+                     ("caged-yes", "complete-cage"), ("caged-no", "complete-cage"), ("escape-found", "escape"),
+                     ("escape-caged", "escape"), ("error", "error")]:
+    expect(validator(schema + ".schema.json"), os.path.join(tmp, "out-" + name + ".json"), True)
+batch = validator("batch-record.schema.json")
+for k, line in enumerate(open(os.path.join(tmp, "out-batch.jsonl"))):
+    p = os.path.join(tmp, f"batch-{k}.json")
+    open(p, "w").write(line)
+    expect(batch, p, True)
 # Structurally wrong: unknown format, missing edges, a typo'd key, a disc index out of range.
 for f in ["plan-unknown-format.json", "missing-edges.json"]:
     expect(plan if "plan" in f else scene, os.path.join(root, "tests/cli/cases", f), False)
@@ -70,5 +95,5 @@ bad["steps"][0]["disc"] = 3
 json.dump(bad, open(os.path.join(tmp, "disc3.json"), "w"))
 expect(plan, os.path.join(tmp, "disc3.json"), False)
 print(f"schemas: {n - fail} of {n} passed")
-sys.exit(1 if fail or n < 20 else 0)
+sys.exit(1 if fail or n < 30 else 0)
 PY
