@@ -25,6 +25,8 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 
 add_compile_options(-Wall -Wextra)
+# The libraries are static and also linked into the Python module (a shared object).
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 if(ICS_BUILD_TESTS)
   # Before any find_package(CGAL): CGAL's CMake files declare BUILD_TESTING with default OFF,
@@ -39,6 +41,10 @@ add_subdirectory(io)
 add_subdirectory(planner)
 add_subdirectory(certify)
 add_subdirectory(view)
+option(ICS_BUILD_PYTHON "Build the Python module when pybind11 is present" ON)
+if(ICS_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 if(ICS_BUILD_APPS)
   add_subdirectory(apps)
 endif()

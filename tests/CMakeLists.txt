@@ -53,6 +53,17 @@ add_test(NAME cli_complete_criterion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cl
          ${CMAKE_SOURCE_DIR}/data)
 add_test(NAME cli_batch_certify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:ics>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
-add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer.sh ${CMAKE_BINARY_DIR}
-         ${CMAKE_SOURCE_DIR})
-set_tests_properties(cmake_package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+# The installed package, used by a separate project (off in the sanitizer build: the consumer
+# is not built with the sanitizers its static libraries need).
+option(ICS_TEST_PACKAGE "Test cmake --install with a consumer project" ON)
+if(ICS_TEST_PACKAGE)
+  add_test(NAME cmake_package_consumer COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/consumer.sh ${CMAKE_BINARY_DIR}
+           ${CMAKE_SOURCE_DIR})
+  set_tests_properties(cmake_package_consumer PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+endif()
+if(ICS_PYTHON_BUILT)
+  add_test(NAME python_module COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider -W ignore::DeprecationWarning
+           ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ICS_TOOL=$<TARGET_FILE:ics>;ICS_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()

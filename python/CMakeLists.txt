@@ -1,0 +1,21 @@
+# The Python module `ics` (pybind11, Debian's python3-pybind11), for Debian's interpreter
+# /usr/bin/python3: build/python/ics holds the compiled _ics and the package's .py files.
+set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the module is built for")
+find_package(pybind11 CONFIG QUIET)
+if(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found: the Python module is not built (scripts/install-deps.sh installs it)")
+  return()
+endif()
+pybind11_add_module(_ics src/module.cpp)
+target_link_libraries(_ics PRIVATE ics::kernel ics::io ics::planner ics::certify)
+target_compile_definitions(_ics PRIVATE ICS_VERSION="${PROJECT_VERSION}")
+set(ICS_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/ics)
+set_target_properties(_ics PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ICS_PYTHON_DIR})
+foreach(f __init__.py distributed.py)
+  configure_file(ics/${f} ${ICS_PYTHON_DIR}/${f} COPYONLY)
+endforeach()
+execute_process(COMMAND ${PYTHON_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+                OUTPUT_VARIABLE ICS_PYTHON_INSTALL_DIR OUTPUT_STRIP_TRAILING_WHITESPACE)
+install(TARGETS _ics LIBRARY DESTINATION ${ICS_PYTHON_INSTALL_DIR}/ics)
+install(FILES ics/__init__.py ics/distributed.py DESTINATION ${ICS_PYTHON_INSTALL_DIR}/ics)
+set(ICS_PYTHON_BUILT ON PARENT_SCOPE)

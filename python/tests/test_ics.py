@@ -1,0 +1,178 @@
+"""The Python module against the tool and against independent facts (run by ctest with pytest)."""
+import json
+import os
+import subprocess
+import threading
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+import ics
+
+ROOT = os.environ.get("ICS_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+TOOL = os.environ.get("ICS_TOOL", os.path.join(ROOT, "build", "ics"))
+DATA = os.path.join(ROOT, "data")
+CASES = os.path.join(ROOT, "tests", "cli", "cases")
+
+
+def tool_json(*args):
+    out = subprocess.run([TOOL, *args, "--json"], check=False, capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
+def test_scene_load_from_path_dict_and_text():
+    path = os.path.join(DATA, "paper-triangle.json")
+    a = ics.Scene.load(path)
+    b = ics.Scene.load(json.load(open(path)))
+    c = ics.Scene.load(open(path).read())
+    assert a.to_dict() == b.to_dict() == c.to_dict()
+    assert a.to_dict()["contact_edges"] == [0, 1, 2]
+
+
+def test_max_ics_floating_point_equals_the_tool():
+    s = ics.Scene.load(os.path.join(DATA, "paper-triangle.json"))
+    r = s.max_ics(0, (0, -1))
+    t = tool_json("maxics", os.path.join(DATA, "paper-triangle.json"), "--disc", "0", "--dir", "0,-1")
+    assert r["value"] == t["max_ics"]
+    assert r["event"]["kind"] == t["event"]["kind"] == "crossing"
+
+
+def test_max_ics_exact_equals_the_tool_and_brackets_the_value():
+    path = os.path.join(DATA, "rational-triangle.json")
+    r = ics.Scene.load(path).max_ics(0, (0, -1), exact=True, digits=30)
+    t = tool_json("maxics", path, "--disc", "0", "--dir", "0,-1", "--exact")
+    assert r["value"] == t["max_ics"] == "1.09807621135331594029116951226"
+    lo, hi = r["interval"]
+    assert isinstance(lo, Fraction) and isinstance(hi, Fraction)
+    assert (lo, hi) == (Fraction(t["interval"][0]), Fraction(t["interval"][1]))
+    # An independent fact: this MaxICS is 3 (sqrt(3) - 1) / 2, so 2 x / 3 + 1 = sqrt(3): squares bracket 3.
+    assert (2 * lo / 3 + 1) ** 2 <= 3 <= (2 * hi / 3 + 1) ** 2
+    assert hi - lo < Fraction(1, 10**29)
+
+
+def test_max_ics_complete_criterion_is_not_stricter():
+    s = ics.Scene.load(os.path.join(DATA, "pentagon-loose.json"))
+    c = s.max_ics(0, (1, -2), criterion="complete")
+    i = s.max_ics(0, (1, -2))
+    assert c["criterion"] == "complete" and c["value"] >= i["value"]
+    t = tool_json("maxics", os.path.join(DATA, "pentagon-loose.json"), "--disc", "0", "--dir", "1,-2", "--criterion",
+                  "complete")
+    assert c["value"] == t["max_ics"]
+
+
+def test_curves_are_numpy_arrays_and_the_minimum_of_the_contact_curve_is_zero():
+    s = ics.Scene.load(os.path.join(DATA, "paper-triangle.json"))
+    c = s.curves(0, (0, -1), samples=3600)
+    assert isinstance(c["theta"], np.ndarray) and c["theta"].shape == (3600,)
+    assert c["critical"].shape == (12, 3600)
+    # An immobilizing grasp: the contact curve touches delta = 0 at theta = 0 and is >= 0.
+    contact = c["contact"][np.isfinite(c["contact"])]
+    assert contact.min() == pytest.approx(0, abs=1e-5)
+    assert contact.min() >= -1e-9
+
+
+def test_caged_and_escape():
+    s = ics.Scene.load(os.path.join(DATA, "pentagon-loose.json"))
+    assert s.caged()["caged"]
+    d = s.to_dict()
+    d.pop("grasp", None)
+    d["contact_edges"] = [0, 2, 3]
+    d["discs"] = [[1.2, -0.55], [2.75, 1.9], [-0.3, 1.9]]
+    e = ics.Scene.load(d).escape()
+    assert e["status"] == "found"
+    assert e["path"].shape[1] == 3 and e["path"].shape[0] >= 2
+    assert list(e["path"][0]) == [0.3, -0.2, 0.25]
+
+
+def test_grasps_plan_certify_save():
+    g = ics.grasps(os.path.join(DATA, "pentagon-loose.json"), top=3)
+    assert 1 <= len(g) <= 3 and len(g[0]["edges"]) == 3
+    p = ics.plan(os.path.join(DATA, "paper-triangle-grasp-r0.05.json"), goal=(0.5, 0.2, 0.3))
+    assert len(p) == p.summary["moves"] > 0
+    r = p.certify()
+    assert r.verdict == "certified" and len(r.steps) == len(p)
+    assert all(st["verdict"] in ("certified", "critical") for st in r.steps)
+
+
+def test_plan_save_refuses_to_overwrite(tmp_path):
+    p = ics.Plan.load(os.path.join(CASES, "plan-certified.json"))
+    out = tmp_path / "p.json"
+    p.save(out)
+    with pytest.raises(ics.InputError) as e:
+        p.save(out)
+    assert e.value.field == "path"
+    p.save(out, force=True)
+    assert ics.Plan.load(str(out)).certify().verdict == "certified"
+
+
+def test_refuted_plan_has_a_witness_and_the_tool_agrees():
+    path = os.path.join(CASES, "plan-refuted.json")
+    r = ics.Plan.load(path).certify()
+    t = tool_json("certify", path)
+    assert r.verdict == t["verdict"] == "refuted"
+    assert r["first_failure"] == t["first_failure"] == 1
+    assert r.steps[1]["witness"]["kind"] == t["steps"][1]["witness"]["kind"]
+
+
+def test_explain_finds_the_exact_immobilization():
+    kinds = [d["kind"] for d in ics.explain(os.path.join(DATA, "paper-triangle.json"))]
+    assert "exactly-immobilizing" in kinds
+
+
+def test_input_errors_name_the_field():
+    with pytest.raises(ics.InputError) as e:
+        ics.Scene.load({"polygon": [[0, 0], [1, 0]], "disc_radius": 0, "object_pose": [0, 0, 0],
+                        "discs": [[0, 0], [1, 1], [2, 2]], "contact_edges": [0, 1, 2]})
+    assert e.value.field == "polygon"
+    s = ics.Scene.load(os.path.join(DATA, "paper-triangle.json"))
+    with pytest.raises(ics.InputError) as e:
+        s.max_ics(5, (0, -1))
+    assert e.value.field == "disc"
+    with pytest.raises(ics.InputError) as e:
+        s.max_ics(0, (0, 0))
+    assert e.value.field == "direction"
+    with pytest.raises(ics.InputError):
+        ics.Scene.load("/nonexistent/scene.json")
+    assert issubclass(ics.InputError, ValueError)
+
+
+def test_certify_files_in_input_order_and_threads_release_the_gil():
+    files = [os.path.join(CASES, f) for f in ("plan-certified.json", "plan-refuted.json", "plan-critical.json")] * 3
+    one = ics.certify_files(files, threads=1)
+    two = ics.certify_files(files, threads=2)
+    assert [r["verdict"] for r in one] == [r["verdict"] for r in two] == ["certified", "refuted", "critical"] * 3
+    # Python threads certify at the same time (the GIL is released in long calls).
+    plan = ics.Plan.load(os.path.join(CASES, "plan-certified.json"))
+    results = []
+    workers = [threading.Thread(target=lambda: results.append(plan.certify().verdict)) for _ in range(4)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    assert results == ["certified"] * 4
+
+
+def test_dask_local_cluster_of_two_worker_processes():
+    distributed = pytest.importorskip("distributed")
+    import ics.distributed
+    files = [os.path.join(CASES, f) for f in ("plan-certified.json", "plan-refuted.json", "plan-critical.json")]
+    with distributed.LocalCluster(n_workers=2, processes=True, threads_per_worker=1, dashboard_address=None) as cluster:
+        with distributed.Client(cluster) as client:
+            records = ics.distributed.certify_many(files * 2, client)
+    assert [r["verdict"] for r in records] == ["certified", "refuted", "critical"] * 2
+    assert [r["file"] for r in records] == files * 2
+
+
+def test_examples_run(tmp_path):
+    ex = os.path.join(ROOT, "examples")
+    env = dict(os.environ)
+    subprocess.run(["/usr/bin/python3", os.path.join(ex, "plot_curves.py"), os.path.join(DATA, "paper-triangle.json"), "0",
+                    "0,-1", str(tmp_path / "curves.png")], check=True, env=env, capture_output=True)
+    assert (tmp_path / "curves.png").stat().st_size > 10000
+    out = subprocess.run(["/usr/bin/python3", os.path.join(ex, "degenerate_sweep.py"), str(tmp_path / "sweep.png"), "6"],
+                         check=True, env=env, capture_output=True, text=True).stdout
+    assert out.count("exact verdict of the fp move") == 6 and (tmp_path / "sweep.png").exists()
+    res = subprocess.run(["/usr/bin/python3", os.path.join(ex, "certify_dir.py"), CASES, "2"], env=env,
+                         capture_output=True, text=True)
+    assert "refuted" in res.stdout and res.returncode == 1
