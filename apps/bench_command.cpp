@@ -17,9 +17,10 @@
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "ompl_peer.hpp"
-#include "svg.hpp"
+#include "ics/figures/svg.hpp"
 
 namespace ics::apps {
+using namespace ics::figures;
 namespace k = ics::kernel;
 namespace ce = ics::certify;
 using json = nlohmann::ordered_json;

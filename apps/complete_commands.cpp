@@ -4,12 +4,13 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
-#include "complete_pictures.hpp"
+#include "ics/figures/complete_pictures.hpp"
 #include "ics/io/error.hpp"
 #include "ics/io/scene_io.hpp"
 #include "ics/kernel/escape.hpp"
 
 namespace ics::apps {
+using namespace ics::figures;
 namespace k = ics::kernel;
 using json = nlohmann::ordered_json;
 

@@ -11,13 +11,14 @@
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "ics/io/scene_io.hpp"
-#include "plan_pictures.hpp"
+#include "ics/figures/plan_pictures.hpp"
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/frame.hpp"
-#include "pictures.hpp"
+#include "ics/figures/pictures.hpp"
 
 namespace ics::apps {
+using namespace ics::figures;
 namespace k = ics::kernel;
 using json = nlohmann::ordered_json;
 

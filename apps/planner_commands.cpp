@@ -14,9 +14,10 @@
 #include "ics/io/scene_io.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "ics/view/viewer.hpp"
-#include "plan_pictures.hpp"
+#include "ics/figures/plan_pictures.hpp"
 
 namespace ics::apps {
+using namespace ics::figures;
 namespace k = ics::kernel;
 namespace pl = ics::planner;
 using json = nlohmann::ordered_json;

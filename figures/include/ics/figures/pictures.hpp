@@ -4,9 +4,9 @@
 #include <string>
 
 #include "ics/kernel/max_ics.hpp"
-#include "svg.hpp"
+#include "ics/figures/svg.hpp"
 
-namespace ics::apps {
+namespace ics::figures {
 
 /// Draws the polygon at its pose, the discs, the contact edges and the inward normals.
 /// The scene; with_discs = false draws the polygon alone (a scene file without discs).
@@ -19,4 +19,4 @@ Svg scene_picture(const kernel::Scene& scene, const std::string& caption, double
 /// physical branch, the minimum and the critical event marked.
 Svg curves_picture(const kernel::Scene& scene, int k, const kernel::Vec2& dir, const kernel::MaxIcsResult& result);
 
-}  // namespace ics::apps
+}  // namespace ics::figures

@@ -1,5 +1,5 @@
 // Plan pictures drawn from the plan's steps and nominal poses.
-#include "plan_pictures.hpp"
+#include "ics/figures/plan_pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "ics/io/error.hpp"
-#include "svg.hpp"
+#include "ics/figures/svg.hpp"
 
-namespace ics::apps {
+namespace ics::figures {
 namespace k = ics::kernel;
 using planner::Plan;
 namespace {
@@ -173,4 +173,4 @@ std::string plan_stages_svg(const Plan& plan, int first, int last, const std::st
   return out.str();
 }
 
-}  // namespace ics::apps
+}  // namespace ics::figures

@@ -5,9 +5,9 @@
 #include <vector>
 
 #include "ics/kernel/escape.hpp"
-#include "svg.hpp"
+#include "ics/figures/svg.hpp"
 
-namespace ics::apps {
+namespace ics::figures {
 
 /// The scene, the object's outline along the path (start filled, end dashed), the centroid's path.
 Svg escape_picture(const kernel::Scene& scene, const kernel::EscapePath& path, const std::string& caption);
@@ -23,4 +23,4 @@ struct CaptureRegion {
 CaptureRegion capture_region(const kernel::Scene& scene, int fixed_i, int fixed_j, int n);
 Svg capture_region_picture(const kernel::Scene& scene, const CaptureRegion& region, const std::string& caption);
 
-}  // namespace ics::apps
+}  // namespace ics::figures

@@ -1,5 +1,5 @@
 // SVG writer implementation.
-#include "svg.hpp"
+#include "ics/figures/svg.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
-namespace ics::apps {
+namespace ics::figures {
 namespace {
 std::string f(double v) {
   char b[32];
@@ -234,4 +234,4 @@ void Svg::save(const std::string& path) const {
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
 }
 
-}  // namespace ics::apps
+}  // namespace ics::figures

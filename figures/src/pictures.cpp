@@ -1,11 +1,11 @@
 // Scene and curve pictures drawn from the kernel's closed forms.
-#include "pictures.hpp"
+#include "ics/figures/pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace ics::apps {
+namespace ics::figures {
 namespace k = ics::kernel;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
@@ -179,4 +179,4 @@ Svg curves_picture(const k::Scene& s, int kd, const k::Vec2& dir, const k::MaxIc
   return svg;
 }
 
-}  // namespace ics::apps
+}  // namespace ics::figures

@@ -1,13 +1,13 @@
 // Escape paths and capture regions drawn over the scene.
-#include "complete_pictures.hpp"
+#include "ics/figures/complete_pictures.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "pictures.hpp"
+#include "ics/figures/pictures.hpp"
 
-namespace ics::apps {
+namespace ics::figures {
 namespace k = ics::kernel;
 namespace {
 const char* kDiscColour[3] = {"#d62728", "#2ca02c", "#1f77b4"};
@@ -142,4 +142,4 @@ Svg capture_region_picture(const k::Scene& s, const CaptureRegion& r, const std:
   return svg;
 }
 
-}  // namespace ics::apps
+}  // namespace ics::figures

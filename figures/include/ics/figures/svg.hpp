@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace ics::apps {
+namespace ics::figures {
 
 class Svg {
  public:
@@ -60,4 +60,4 @@ class Svg {
   void text_box(double x, double y, const std::string& s, const std::string& style);
 };
 
-}  // namespace ics::apps
+}  // namespace ics::figures

@@ -6,7 +6,7 @@
 
 #include "ics/planner/manipulation.hpp"
 
-namespace ics::apps {
+namespace ics::figures {
 
 /// All immobilized configurations of the plan overlaid in one frame (Fig. 8).
 std::string plan_snapshots_svg(const planner::PlanResult& result, const std::string& caption);
@@ -16,4 +16,4 @@ std::string plan_picture(const io::PlanSpec& plan, const std::string& caption);
 /// Panels of the configurations after steps [first, last] (Fig. 9), with the moving disc's path.
 std::string plan_stages_svg(const planner::Plan& plan, int first, int last, const std::string& caption);
 
-}  // namespace ics::apps
+}  // namespace ics::figures
