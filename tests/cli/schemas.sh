@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The JSON Schemas in schemas/ accept every scene and plan file the project ships or writes and
-# the JSON the tool prints (certify reports, maxics, caged, escape, batch records, errors), and
+# the JSON the tool prints (certify reports, maxics, caged, escape, batch records, errors, explain,
+# grasp, plan and demo summaries), and
 # reject structurally wrong files.
 set -u
 ics="$1"; root="$2"
@@ -35,6 +36,11 @@ JSON
 "$ics" escape "$root/data/pentagon-loose.json" --json > "$tmp/out-escape-caged.json"
 "$ics" certify "$root/tests/cli/cases/plan-certified.json" "$root/tests/cli/cases/plan-refuted.json" /nonexistent.json -j 2 > "$tmp/out-batch.jsonl" 2> /dev/null
 "$ics" maxics /nonexistent.json --disc 0 --dir 1,0 --json > "$tmp/out-error.json" 2> /dev/null
+"$ics" explain "$root/data/paper-triangle.json" --json > "$tmp/out-explain-scene.json"
+"$ics" explain "$root/data/isosceles-symmetric-plan.json" --json > "$tmp/out-explain-plan.json"
+"$ics" grasp "$root/data/pentagon-loose.json" --top 3 --json > "$tmp/out-grasp.json"
+"$ics" plan "$root/data/paper-triangle-grasp-r0.05.json" --goal 0.5,0.2,0.3 -o "$tmp/p-sum.json" --json > "$tmp/out-plan-summary.json"
+"$ics" demo --out "$tmp/demo" --json > "$tmp/out-demo.json"
 "$py" - "$root/schemas" "$root" "$tmp" <<'PY'
 import glob, json, os, sys, warnings
 warnings.simplefilter("ignore")
@@ -76,7 +82,9 @@ for f in sorted(glob.glob(os.path.join(tmp, "report-*.json"))):
     expect(report, f, True)
 for name, schema in [("maxics-fp", "maxics"), ("maxics-exact", "maxics"), ("maxics-complete", "maxics"),
                      ("caged-yes", "complete-cage"), ("caged-no", "complete-cage"), ("escape-found", "escape"),
-                     ("escape-caged", "escape"), ("error", "error")]:
+                     ("escape-caged", "escape"), ("error", "error"), ("explain-scene", "explain"),
+                     ("explain-plan", "explain"), ("grasp", "grasp"), ("plan-summary", "plan-summary"),
+                     ("demo", "plan-summary")]:
     expect(validator(schema + ".schema.json"), os.path.join(tmp, "out-" + name + ".json"), True)
 batch = validator("batch-record.schema.json")
 for k, line in enumerate(open(os.path.join(tmp, "out-batch.jsonl"))):
