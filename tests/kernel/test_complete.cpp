@@ -7,6 +7,7 @@
 
 #include "flood_cage.hpp"
 #include "oracle.hpp"
+#include "reference_scenes.hpp"
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/kernel/scene.hpp"
@@ -78,28 +79,7 @@ kernel::Scene random_scene(std::mt19937& rng, int n, double r) {
   return s;
 }
 
-kernel::Scene midpoint_triangle(double r) {
-  kernel::Scene s;
-  s.polygon = {{0, 0}, {1, 0}, {0.5, std::sqrt(3.0) / 2}};
-  s.disc_radius = r;
-  s.object_pose = {0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    s.discs[i] = 0.5 * (s.polygon[i] + s.polygon[(i + 1) % 3]) - r * kernel::inward_normal(s.polygon, i);
-  return s;
-}
 
-kernel::Scene pentagon() {
-  kernel::Scene s;
-  s.polygon = {{0, 0}, {3, -0.5}, {4, 2}, {2, 3.5}, {-0.5, 2}};
-  s.contact_edges = {0, 2, 4};
-  s.object_pose = {0, 0, 0};
-  const Vec2 from(1.7, 1.3);
-  for (int i = 0; i < 3; ++i) {
-    const Vec2 a = s.polygon[s.contact_edges[i]], b = s.polygon[(s.contact_edges[i] + 1) % 5], e = b - a;
-    s.discs[i] = a + ((from - a).dot(e) / e.squaredNorm()) * e;
-  }
-  return s;
-}
 
 /// The object moved to the centre of the hole at its orientation (a free pose of its component).
 kernel::Scene centred(kernel::Scene s) {
@@ -177,10 +157,10 @@ TEST_CASE("complete test: COMPLETE.md section 5, caged at 0.98x and escaping at 
     double complete;
   };
   const std::vector<Case> cases{
-      {"unit triangle, midpoints, disc 1 along (0, 1)", midpoint_triangle(0), 1, {0, 1}, 0.39614},
-      {"pentagon, disc 0 along (1, -2)", pentagon(), 0, {1, -2}, 0.56278},
-      {"pentagon, disc 2 along (-1, 1)", pentagon(), 2, {-1, 1}, 0.97101},
-      {"unit triangle, r = 1/10, disc 1 along (0, 1)", midpoint_triangle(0.1), 1, {0, 1}, 0.42848},
+      {"unit triangle, midpoints, disc 1 along (0, 1)", oracle::midpoint_triangle(0), 1, {0, 1}, 0.39614},
+      {"pentagon, disc 0 along (1, -2)", oracle::notes_pentagon(), 0, {1, -2}, 0.56278},
+      {"pentagon, disc 2 along (-1, 1)", oracle::notes_pentagon(), 2, {-1, 1}, 0.97101},
+      {"unit triangle, r = 1/10, disc 1 along (0, 1)", oracle::midpoint_triangle(0.1), 1, {0, 1}, 0.42848},
   };
   for (const auto& c : cases) {
     INFO(c.name);
@@ -203,10 +183,10 @@ TEST_CASE("complete MaxICS: COMPLETE.md section 5's figures", "[complete]") {
     double ics, complete;
   };
   const std::vector<Case> cases{
-      {"unit triangle, midpoints, disc 1 along (0, 1)", midpoint_triangle(0), 1, {0, 1}, 0.39614, 0.39614},
-      {"pentagon, disc 0 along (1, -2)", pentagon(), 0, {1, -2}, 0.47932, 0.56278},
-      {"pentagon, disc 2 along (-1, 1)", pentagon(), 2, {-1, 1}, 0.89496, 0.97101},
-      {"unit triangle, r = 1/10, disc 1 along (0, 1)", midpoint_triangle(0.1), 1, {0, 1}, 0.37564, 0.42848},
+      {"unit triangle, midpoints, disc 1 along (0, 1)", oracle::midpoint_triangle(0), 1, {0, 1}, 0.39614, 0.39614},
+      {"pentagon, disc 0 along (1, -2)", oracle::notes_pentagon(), 0, {1, -2}, 0.47932, 0.56278},
+      {"pentagon, disc 2 along (-1, 1)", oracle::notes_pentagon(), 2, {-1, 1}, 0.89496, 0.97101},
+      {"unit triangle, r = 1/10, disc 1 along (0, 1)", oracle::midpoint_triangle(0.1), 1, {0, 1}, 0.37564, 0.42848},
   };
   for (const auto& c : cases) {
     INFO(c.name);
@@ -262,7 +242,7 @@ TEST_CASE("complete criterion is never stricter than the paper's: complete MaxIC
 }
 
 TEST_CASE("complete MaxICS: the same after rigid motions and scalings of the scene", "[complete][invariance]") {
-  const kernel::Scene base = centred(pentagon());
+  const kernel::Scene base = centred(oracle::notes_pentagon());
   const kernel::CompleteMaxIcs ref = kernel::max_ics_complete(base, 0, Vec2(1, -2));
   REQUIRE(ref.status == kernel::MaxIcsStatus::Ok);
   for (double scale : {1e-3, 1.0, 1e3})

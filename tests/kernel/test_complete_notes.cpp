@@ -6,6 +6,7 @@
 
 #include "flood_cage.hpp"
 #include "oracle.hpp"
+#include "reference_scenes.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "ics/kernel/scene.hpp"
 
@@ -23,30 +24,7 @@ struct Reference {
   int angle_cells;
 };
 
-kernel::Scene midpoint_triangle(double r) {
-  kernel::Scene s;
-  s.polygon = {{0, 0}, {1, 0}, {0.5, std::sqrt(3.0) / 2}};
-  s.contact_edges = {0, 1, 2};
-  s.disc_radius = r;
-  s.object_pose = {0, 0, 0};
-  for (int i = 0; i < 3; ++i)
-    s.discs[i] = 0.5 * (s.polygon[i] + s.polygon[(i + 1) % 3]) - r * kernel::inward_normal(s.polygon, i);
-  return s;
-}
 
-kernel::Scene pentagon() {
-  kernel::Scene s;
-  s.polygon = {{0, 0}, {3, -0.5}, {4, 2}, {2, 3.5}, {-0.5, 2}};
-  s.contact_edges = {0, 2, 4};
-  s.disc_radius = 0;
-  s.object_pose = {0, 0, 0};
-  const Vec2 from(1.7, 1.3);
-  for (int i = 0; i < 3; ++i) {  // the feet of the perpendiculars from (1.7, 1.3)
-    const Vec2 a = s.polygon[s.contact_edges[i]], b = s.polygon[(s.contact_edges[i] + 1) % 5], e = b - a;
-    s.discs[i] = a + ((from - a).dot(e) / e.squaredNorm()) * e;
-  }
-  return s;
-}
 
 oracle::FloodVerdict flood_after(const Reference& c, double distance) {
   kernel::Scene s = c.scene;
@@ -65,9 +43,9 @@ oracle::FloodVerdict flood_after(const Reference& c, double distance) {
 
 TEST_CASE("COMPLETE.md section 5: flood fills bracket the complete MaxICS, past the ICS one", "[oracle][complete]") {
   const std::vector<Reference> cases{
-      {"unit triangle, midpoints, disc 1 along (0, 1)", midpoint_triangle(0), 1, {0, 1}, 0.39614, 0.39614, 1.25e-3, 1200},
-      {"pentagon, feet from (1.7, 1.3), disc 0 along (1, -2)", pentagon(), 0, {1, -2}, 0.47932, 0.56278, 5e-4, 3000},
-      {"unit triangle, r = 1/10, disc 1 along (0, 1)", midpoint_triangle(0.1), 1, {0, 1}, 0.37564, 0.42848, 1.25e-3, 1200},
+      {"unit triangle, midpoints, disc 1 along (0, 1)", oracle::midpoint_triangle(0), 1, {0, 1}, 0.39614, 0.39614, 1.25e-3, 1200},
+      {"pentagon, feet from (1.7, 1.3), disc 0 along (1, -2)", oracle::notes_pentagon(), 0, {1, -2}, 0.47932, 0.56278, 5e-4, 3000},
+      {"unit triangle, r = 1/10, disc 1 along (0, 1)", oracle::midpoint_triangle(0.1), 1, {0, 1}, 0.37564, 0.42848, 1.25e-3, 1200},
   };
   for (const auto& c : cases) {
     INFO(c.name);

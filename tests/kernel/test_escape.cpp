@@ -6,24 +6,13 @@
 
 #include "ics/kernel/escape.hpp"
 #include "oracle.hpp"
+#include "reference_scenes.hpp"
 #include "path_check.hpp"
 
 using namespace ics;
 using kernel::Vec2;
 
 namespace {
-kernel::Scene pentagon() {
-  kernel::Scene s;
-  s.polygon = {{0, 0}, {3, -0.5}, {4, 2}, {2, 3.5}, {-0.5, 2}};
-  s.contact_edges = {0, 2, 4};
-  s.object_pose = {0, 0, 0};
-  const Vec2 from(1.7, 1.3);
-  for (int i = 0; i < 3; ++i) {
-    const Vec2 a = s.polygon[s.contact_edges[i]], b = s.polygon[(s.contact_edges[i] + 1) % 5], e = b - a;
-    s.discs[i] = a + ((from - a).dot(e) / e.squaredNorm()) * e;
-  }
-  return s;
-}
 
 void require_good_path(const kernel::Scene& s, const kernel::EscapePath& e) {
   INFO(e.message);
@@ -70,7 +59,7 @@ TEST_CASE("escape: the paths of random escaping scenes pass the independent samp
 
 TEST_CASE("escape: past the complete MaxICS, through the opening that ends the motion", "[escape]") {
   for (const auto& c : std::vector<std::pair<int, Vec2>>{{0, {1, -2}}, {2, {-1, 1}}}) {
-    kernel::Scene s = pentagon();
+    kernel::Scene s = oracle::notes_pentagon();
     const kernel::CompleteMaxIcs m = kernel::max_ics_complete(s, c.first, c.second);
     REQUIRE(m.status == kernel::MaxIcsStatus::Ok);
     s.discs[c.first] += 1.02 * m.max_ics * c.second.normalized();
@@ -83,7 +72,7 @@ TEST_CASE("escape: past the complete MaxICS, through the opening that ends the m
     CHECK(e.reason == kernel::EscapeReason::Opening);
     require_good_path(s, e);
     // And before it, no escape.
-    kernel::Scene before = pentagon();
+    kernel::Scene before = oracle::notes_pentagon();
     before.discs[c.first] += 0.98 * m.max_ics * c.second.normalized();
     const kernel::CompleteSlices sb(before);
     REQUIRE(sb.jam_margin(0, &f) > 0);
