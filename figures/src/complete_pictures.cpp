@@ -25,13 +25,20 @@ k::Vec2 centroid_at(const k::Scene& s, const k::Pose& p) {
   for (const auto& v : s.polygon) m += v;
   return k::to_world(p, m / static_cast<double>(s.polygon.size()));
 }
+/// Room for the axis labels: far from the origin at a small scale they carry many digits.
+double label_margin(double cx, double cy, double side) {
+  return std::max(std::abs(cx), std::abs(cy)) > 1e3 * side ? 140.0 : 60.0;
+}
 /// A square window with equal scales holding the given points.
 Svg square_picture(std::vector<k::Vec2> pts, double pad_rel, double right_margin = -1) {
   double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
   for (const auto& p : pts) x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x()), y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
   const double side = std::max(x1 - x0, y1 - y0) * (1 + 2 * pad_rel), cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
-  return Svg(right_margin > 0 ? 640 + right_margin - 60 : 640, 640, cx - side / 2, cx + side / 2, cy - side / 2,
-             cy + side / 2, 60, right_margin);
+  const double margin = label_margin(cx, cy, side);
+  // A square plotting box of 520 px: width = box + margin + right margin, height = box + 2 margins.
+  const double right = right_margin > 0 ? right_margin : margin;
+  return Svg(520 + margin + right, 520 + 2 * margin, cx - side / 2, cx + side / 2, cy - side / 2, cy + side / 2, margin,
+             right_margin);
 }
 }  // namespace
 
@@ -111,7 +118,8 @@ CaptureRegion capture_region(const k::Scene& s, int fi, int fj, int n) {
 
 Svg capture_region_picture(const k::Scene& s, const CaptureRegion& r, const std::string& caption) {
   const double side = r.cell * r.n;
-  Svg svg(860, 640, r.x0, r.x0 + side, r.y0, r.y0 + side, 60, 280);
+  const double margin = label_margin(r.x0 + side / 2, r.y0 + side / 2, side);
+  Svg svg(520 + margin + 280, 520 + 2 * margin, r.x0, r.x0 + side, r.y0, r.y0 + side, margin, 280);
   svg.axes("x", "y");
   svg.begin_clip();
   for (int iy = 0; iy < r.n; ++iy)

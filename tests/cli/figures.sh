@@ -27,6 +27,10 @@ for sc in tiny far; do
   "$ics" show "$tmp/$sc.json" --svg "$tmp/show-$sc.svg" > /dev/null || echo "FAIL: show $sc"
 done
 "$ics" bench --quick --out "$tmp/bench" > /dev/null || echo "FAIL: bench"
+# The complete criterion's pictures: an escape path, capture regions (one 1e6 away).
+"$ics" escape "$data/pentagon-past-complete-maxics.json" --svg "$tmp/escape.svg" > /dev/null || echo "FAIL: escape"
+"$ics" capture-region "$data/pentagon-loose.json" --fixed 0,1 --svg "$tmp/capture.svg" --grid 40 > /dev/null || echo "FAIL: capture"
+"$ics" capture-region "$tmp/far.json" --fixed 0,1 --svg "$tmp/capture-far.svg" --grid 30 > /dev/null || echo "FAIL: capture far"
 fail=0; n=0
 for f in "$tmp"/demo/*.svg "$tmp"/*.svg "$tmp"/bench/*.svg; do
   n=$((n + 1))
