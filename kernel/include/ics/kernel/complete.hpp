@@ -108,7 +108,7 @@ double scene_rounding(const Scene& scene);
 CompleteCage caged(const Scene& scene, const CompleteOptions& options = {});
 
 /// The slice functions of a configuration, for tests and pictures: in the frame where the
-/// object's centroid is at the origin at its scene pose.
+/// object's centroid (here and below: the mean of its vertices) is at the origin at its scene pose.
 class CompleteSlices {
  public:
   explicit CompleteSlices(const Scene& scene);

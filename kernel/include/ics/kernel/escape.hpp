@@ -19,7 +19,7 @@ const char* to_string(EscapeStatus s);
 
 struct EscapeOptions {
   CompleteOptions cage;
-  /// The path ends with the object's centroid at least this many diameters from where it starts.
+  /// The path ends with the object's vertex mean at least this many diameters from where it starts.
   double distance = 3.0;
   /// Relative to the diameter: every pose of the path keeps at least this clearance from every
   /// disc (a strictly free path; the start itself may be in contact).
@@ -34,7 +34,7 @@ struct EscapePath {
   /// Scene poses; the object moves linearly in (x, y, theta) between consecutive ones.
   std::vector<Pose> path;
   double clearance = 0.0;  ///< smallest clearance along the path after its first segment (which may leave a contact)
-  double length = 0.0;     ///< travel of the centroid along the path
+  double length = 0.0;     ///< travel of the vertex mean along the path
 };
 
 /// The smallest clearance (distance minus r, negative when a disc overlaps) of the object moving
