@@ -15,6 +15,12 @@ namespace k = ics::kernel;
 using json = nlohmann::ordered_json;
 
 namespace {
+/// The last component of a path (captions stay short wherever the file lives).
+std::string file_name(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
 k::Scene load_scene_for_complete(const std::string& path) {
   const io::SceneSpec spec = io::load_scene(path);
   k::Scene s = io::to_kernel(spec);
@@ -92,7 +98,7 @@ int run_escape(const std::string& path, bool as_json, const std::string& svg, bo
   const k::EscapePath e = k::escape_path(s);
   require_usable(e.cage);
   if (!svg.empty() && e.status == k::EscapeStatus::Found)
-    write_output(svg, escape_picture(s, e, path + ": escape path (complete criterion)").str(), force, {path});
+    write_output(svg, escape_picture(s, e, file_name(path) + ": escape path (complete criterion)").str(), force, {path});
   if (as_json) {
     json j{{"criterion", "complete"}, {"status", k::to_string(e.status)}, {"message", e.message}};
     if (e.status == k::EscapeStatus::Found) {
@@ -130,8 +136,8 @@ int run_capture_region(const std::string& path, const std::string& fixed, const 
   if (grid < 4 || grid > 1000) throw UsageError("--grid: expected 4 to 1000 cells per side, got " + std::to_string(grid));
   const CaptureRegion r = capture_region(s, i, j, grid);
   char caption[200];
-  std::snprintf(caption, sizeof caption, "%s: where disc %d cages the object (discs %d and %d fixed; complete criterion)",
-                path.c_str(), r.free_disc, i, j);
+  std::snprintf(caption, sizeof caption, "%s: where disc %d cages the object (discs %d, %d fixed; complete criterion)",
+                file_name(path).c_str(), r.free_disc, i, j);
   write_output(svg, capture_region_picture(s, r, caption).str(), force, {path});
   if (as_json) {
     print_json({{"criterion", "complete"}, {"free_disc", r.free_disc}, {"grid", grid}, {"cell", r.cell},
