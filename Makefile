@@ -43,7 +43,7 @@ fuzz: deps
 	@bash scripts/install-deps.sh fuzz
 	@cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DICS_BUILD_FUZZERS=ON -DICS_BUILD_TESTS=OFF \
-	  -DICS_BUILD_BENCHMARKS=OFF -DICS_BUILD_APPS=OFF \
+	  -DICS_BUILD_BENCHMARKS=OFF -DICS_BUILD_APPS=OFF -DICS_BUILD_PYTHON=OFF \
 	  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined" > /dev/null
 	@cmake --build build-fuzz -j $(JOBS)
 	@for t in $(FUZZ_TARGETS); do \
