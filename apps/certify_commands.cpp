@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "ics/certify/batch.hpp"
@@ -29,6 +30,8 @@ json witness_json(const ce::Witness& w) {
   if (w.leave) j["leaves_at_s"] = *w.leave;
   if (!w.depth.empty()) j["depth_at_least"] = w.depth;
   if (w.edge >= 0) j["edge"] = w.edge;
+  if (!w.note.empty()) j["note"] = w.note;
+  if (!w.path.empty()) j["path"] = w.path;
   return j;
 }
 
@@ -40,11 +43,22 @@ std::string fp_plan_verdict(const io::PlanSpec& plan) {
 
 namespace {
 
-int run_certify(const std::string& path, bool as_json, bool fp, bool strict_poses, bool exact_only) {
+/// --criterion: unset when not given (the plan's own, else the paper's).
+std::optional<k::Criterion> criterion_option(const std::string& name) {
+  if (name.empty()) return std::nullopt;
+  return name == "complete" ? k::Criterion::Complete : k::Criterion::Ics;
+}
+
+int run_certify(const std::string& path, bool as_json, bool fp, bool strict_poses, bool exact_only,
+                const std::string& criterion) {
   const io::PlanSpec plan = io::load_plan(path);
   const auto progress = terminal_progress();
   ce::CertifyOptions options;
   options.exact_only = exact_only;
+  options.criterion = criterion_option(criterion);
+  if (fp && options.criterion.value_or(plan.criterion == "complete" ? k::Criterion::Complete : k::Criterion::Ics) ==
+                k::Criterion::Complete)
+    throw UsageError("--fp: the floating-point plan check is the paper's criterion's (use `ics caged` per configuration)");
   if (progress)
     options.progress = [&](size_t done, size_t total) {
       progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
@@ -85,6 +99,7 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
   if (poses_fail) status = 1;
   if (as_json) {
     json j{{"verdict", ce::to_string(rep.verdict)},
+           {"criterion", k::to_string(rep.criterion)},
            {"first_failure", rep.first_failure ? json(*rep.first_failure) : json(nullptr)},
            {"start", ce::to_string(rep.start)}};
     if (rep.start_witness) j["start_witness"] = witness_json(*rep.start_witness);
@@ -93,8 +108,10 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
       j["pose_warnings"].push_back({{"step", k}, {"outside_by_at_most", *rep.steps[k].pose_outside_bound},
                                     {"message", "the recorded object_pose is outside the exact cage after the step"}});
     if (strict_poses) j["strict_poses"] = poses_fail ? "failed" : "passed";
-    j["arithmetic"] = rep.exact_only ? "exact (CORE::Expr, CGAL exact kernel, MPFI)"
-                                     : "interval filter (CGAL::Interval_nt), then exact (CORE::Expr, CGAL exact kernel, MPFI)";
+    j["arithmetic"] = rep.criterion == k::Criterion::Complete
+                          ? "certificates on boxes of (theta, s): interval filter (CGAL::Interval_nt), then MPFI at 128 and 512 bits"
+                      : rep.exact_only ? "exact (CORE::Expr, CGAL exact kernel, MPFI)"
+                                       : "interval filter (CGAL::Interval_nt), then exact (CORE::Expr, CGAL exact kernel, MPFI)";
     j["filter"] = {{"exact_only", rep.exact_only},
                    {"filtered_steps", rep.filtered_steps},
                    {"exact_steps", rep.exact_steps},
@@ -108,6 +125,7 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
     return status;
   }
   std::printf("%s: %s", path.c_str(), ce::to_string(rep.verdict));
+  if (rep.criterion == k::Criterion::Complete) std::printf(" (complete criterion)");
   if (rep.first_failure) std::printf(" (first failure at step %d)", *rep.first_failure);
   std::printf(" -- %zu steps, start %s\n", rep.steps.size(), ce::to_string(rep.start));
   for (const auto& s : rep.steps) {
@@ -118,6 +136,12 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
                   plan.steps[s.index].disc, (*s.witness->enter)[0].c_str(), (*s.witness->enter)[1].c_str(),
                   (*s.witness->leave)[0].c_str(), (*s.witness->leave)[1].c_str(), s.witness->depth.c_str(),
                   s.witness->edge);
+    else if (s.witness && s.witness->kind == "escape")
+      std::printf(" (escapes at s = %.9g: the hole opens between discs %d and %d at theta = %.9g, apart by %.3g%s)",
+                  s.witness->s, s.witness->i, s.witness->j, s.witness->theta, s.witness->amount,
+                  s.witness->path.empty() ? "" : "; escape path in --json");
+    else if (s.witness && !s.witness->note.empty())
+      std::printf(" (%s at s = %.6g: %s)", s.witness->kind.c_str(), s.witness->s, s.witness->note.c_str());
     else if (s.witness)
       std::printf(" (%s at s = %.6g, disc at (%.9g, %.9g), theta = %.6g, by %.3g)", s.witness->kind.c_str(),
                   s.witness->s, s.witness->disc_x, s.witness->disc_y, s.witness->theta, s.witness->amount);
@@ -125,7 +149,11 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
     std::printf("\n");
   }
   if (fp) std::printf("floating point disagrees with exact on %d step(s)\n", fp_differs);
-  if (rep.exact_only)
+  if (rep.start_witness && rep.start == ce::Verdict::Refuted && rep.criterion == k::Criterion::Complete)
+    std::printf("  start: %s: %s\n", rep.start_witness->kind.c_str(), rep.start_witness->note.c_str());
+  if (rep.criterion == k::Criterion::Complete)
+    std::printf("interval filter decided %d caged step(s); MPFI needed on %d\n", rep.filtered_steps, rep.exact_steps);
+  else if (rep.exact_only)
     std::printf("exact path on all %d caged step(s) (--exact-only)\n", rep.exact_steps);
   else
     std::printf("filter decided %d of %d caged step(s); exact path on %d (the filter could not decide or found a "
@@ -142,11 +170,13 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
 
 namespace {
 /// Many plans: one JSON Lines record per plan on stdout, in input order; the worst exit status.
-int run_certify_batch(const std::vector<std::string>& paths, int threads, bool exact_only) {
+int run_certify_batch(const std::vector<std::string>& paths, int threads, bool exact_only, const std::string& criterion) {
   ce::CertifyOptions options;
   options.exact_only = exact_only;
+  options.criterion = criterion_option(criterion);
   const auto records = ce::certify_files(paths, threads, options, [](const ce::BatchRecord& r) {
     json j{{"version", ICS_VERSION}, {"file", r.file}, {"verdict", r.verdict}};
+    if (!r.criterion.empty()) j["criterion"] = r.criterion;
     j["first_failure"] = r.first_failure ? json(*r.first_failure) : json(nullptr);
     j["steps"] = r.steps;
     j["seconds"] = r.seconds;
@@ -185,6 +215,7 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
     std::vector<std::string> plans;
     bool json = false, fp = false, strict_poses = false, exact_only = false;
     int jobs = 1;
+    std::string criterion;
   };
   auto o = std::make_shared<Opts>();
   auto* c = app.add_subcommand("certify", "decide exactly whether a plan keeps the object caged at every instant");
@@ -192,6 +223,10 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   c->add_option("-j,--jobs", o->jobs, "with several plans: certify N at a time, on N threads (default 1)")
       ->check(CLI::Range(1, 256));
   c->add_flag("--json", o->json, "print one JSON object");
+  c->add_option("--criterion", o->criterion,
+                "ics: the paper's (contact segments enclose the slice); complete: can the object get away at all "
+                "(default: the one the plan names, else ics)")
+      ->check(CLI::IsMember({"ics", "complete"}));
   c->add_flag("--fp", o->fp, "also make the checks in floating point and report where they differ");
   c->add_flag("--strict-poses", o->strict_poses, "fail (exit 1) when a recorded object_pose is outside the exact cage");
   c->add_flag("--exact-only", o->exact_only,
@@ -201,9 +236,10 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
             "refuted, critical, certified).");
   c->callback([o, &action] {
     action = [o] {
-      if (o->plans.size() == 1) return run_certify(o->plans[0], o->json, o->fp, o->strict_poses, o->exact_only);
+      if (o->plans.size() == 1)
+        return run_certify(o->plans[0], o->json, o->fp, o->strict_poses, o->exact_only, o->criterion);
       if (o->fp || o->strict_poses) throw UsageError("--fp and --strict-poses: with one plan only");
-      return run_certify_batch(o->plans, o->jobs, o->exact_only);
+      return run_certify_batch(o->plans, o->jobs, o->exact_only, o->criterion);
     };
   });
 

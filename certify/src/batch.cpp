@@ -22,6 +22,7 @@ BatchRecord certify_one(const std::string& path, const CertifyOptions& options) 
     quiet.progress = nullptr;
     const Report rep = certify_plan(plan, quiet);
     r.verdict = to_string(rep.verdict);
+    r.criterion = kernel::to_string(rep.criterion);
     r.first_failure = rep.first_failure;
     r.steps = rep.steps.size();
     r.exit_status = rep.verdict == Verdict::Certified ? 0 : rep.verdict == Verdict::Critical ? 3 : 1;

@@ -10,7 +10,7 @@ P2 sub(const P2& a, const P2& b) { return {a.x - b.x, a.y - b.y}; }
 P2 rot90(const P2& a) { return {-a.y, a.x}; }
 }  // namespace
 
-Frame make_frame(const io::SceneSpec& s) {
+Frame make_frame(const io::SceneSpec& s, bool contacts) {
   Frame f;
   const size_t n = s.polygon.size();
   for (const auto& p : s.polygon) {
@@ -47,6 +47,7 @@ Frame make_frame(const io::SceneSpec& s) {
     if (!upper(d0) && upper(d1)) ++wraps;
   }
   if (wraps != 1) throw io::InputError("polygon", "is self-intersecting (winds " + std::to_string(wraps) + " times)");
+  if (!contacts) return f;
   std::array<P2, 3> ends_a, ends_b;
   for (int i = 0; i < 3; ++i) {
     const int e = s.contact_edges[i];

@@ -22,8 +22,9 @@ struct Frame : CageNumbers<Ex> {
 
 /// Builds the frame from the exact text; throws io::InputError (naming the field) when the
 /// polygon is not strictly convex and counter-clockwise, edges are bad, or the normals do not
-/// positively span (exactly).
-Frame make_frame(const io::SceneSpec& scene);
+/// positively span (exactly). contacts = false: the polygon and radius only (the complete
+/// criterion does not use the contact edges).
+Frame make_frame(const io::SceneSpec& scene, bool contacts = true);
 P2 expr(const QPoint& p);
 std::array<P2, 3> expr(const std::array<QPoint, 3>& q);
 /// The explicit disc centres as rationals (InputError for a `grasp` scene).

@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "approach_check.hpp"
+#include "complete_walk.hpp"
 #include "exact_step.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
@@ -39,9 +40,13 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
   const auto& progress = options.progress;
   Report rep;
   rep.exact_only = options.exact_only;
-  const Frame f = make_frame(plan.scene);
+  rep.criterion = options.criterion ? *options.criterion
+                  : plan.criterion == "complete" ? kernel::Criterion::Complete
+                                                 : kernel::Criterion::Ics;
+  const bool complete = rep.criterion == kernel::Criterion::Complete;
+  const Frame f = make_frame(plan.scene, !complete);
   std::optional<StepFilter> filter;
-  if (!options.exact_only) try {
+  if (!options.exact_only && !complete) try {
       filter.emplace(f);
     } catch (const Undecided&) {
       // Coordinates whose differences leave the doubles' range: the exact path alone.
@@ -77,6 +82,13 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
     rep.verdict = worse(rep.verdict, sr.verdict);
   }
   const bool had_approach = i > 0;
+  if (complete) {
+    // The complete criterion: certificates of boxes of (theta, s) (complete_walk.cpp).
+    if (options.exact_only)
+      throw io::InputError("criterion", "--exact-only applies to the paper's criterion (the complete one has no separate exact path)");
+    complete::certify_caged_steps(plan, f, q, i, rep, options);
+    return rep;
+  }
   // The start: the nominal pose lies in the cage, which is an ICS region.
   if (filter && filter->start_caged(q, nominal)) {
     // Decided by intervals: caged with positive margins and the pose strictly inside.

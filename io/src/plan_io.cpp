@@ -10,8 +10,13 @@ namespace ics::io {
 
 PlanSpec parse_plan(const JsonValue& v) {
   if (v.type != JsonValue::Type::Object) throw InputError("plan", "must be a JSON object");
-  reject_unknown_keys(v, {"format", "scene", "steps", "version"}, "");
+  reject_unknown_keys(v, {"format", "scene", "steps", "version", "criterion"}, "");
   PlanSpec p;
+  if (const JsonValue* c = v.find("criterion")) {
+    if (c->type != JsonValue::Type::String || (c->text != "ics" && c->text != "complete"))
+      throw InputError("criterion", "must be \"ics\" (the paper's) or \"complete\"");
+    p.criterion = c->text;
+  }
   const JsonValue* fmt = v.find("format");
   if (!fmt) throw InputError("format", "missing field (expected \"ics-plan/1\")");
   if (fmt->type != JsonValue::Type::String || fmt->text != "ics-plan/1")
@@ -64,6 +69,7 @@ PlanSpec load_plan(const std::string& path) { return parse_plan(parse_json(read_
 std::string plan_to_json(const PlanSpec& p, int indent) {
   nlohmann::ordered_json j;
   j["format"] = p.format;
+  if (!p.criterion.empty()) j["criterion"] = p.criterion;
   j["scene"] = nlohmann::ordered_json::parse(scene_to_json(p.scene));
   j["steps"] = nlohmann::ordered_json::array();
   const auto num = detail::number_json;

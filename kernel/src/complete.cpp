@@ -253,6 +253,12 @@ double scene_rounding(const Scene& scene) {
   return 16 * std::numeric_limits<double>::epsilon() * (magnitude + reach);
 }
 
+namespace {
+/// The object's orientation interval of the hole around theta0 and the kind of its ends (the
+/// translation matters only with check_hole: the object must then be in the hole).
+CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, double tol, double crit, bool check_hole);
+}  // namespace
+
 CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
   CompleteCage out;
   if (auto err = validate_polygon(scene.polygon)) {
@@ -274,6 +280,24 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
     out.message = "a disc overlaps the object at its pose";
     return out;
   }
+  return orientation_interval(sl, theta0, tol, crit, true);
+}
+
+CompleteCage hole_interval(const Scene& scene, double theta, const CompleteOptions& options) {
+  CompleteCage out;
+  if (auto err = validate_polygon(scene.polygon)) {
+    out.message = err->to_string();
+    return out;
+  }
+  const CompleteSlices sl(scene);
+  const double d = sl.diameter(), rounding = scene_rounding(scene);
+  return orientation_interval(sl, theta, std::max(options.contact_tolerance * d, rounding),
+                              std::max(options.critical_tolerance * d, rounding), false);
+}
+
+namespace {
+CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, double tol, double crit, bool check_hole) {
+  CompleteCage out;
   out.status = CompleteStatus::Escapes;
   out.lo = out.hi = theta0;
   for (int k = 0; k < 3; ++k) {
@@ -294,7 +318,7 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
     out.message = "no hole at the object's orientation: one translate of the object meets all three discs";
     return out;
   }
-  if (jam0 > tol && !sl.in_hole(Vec2::Zero(), theta0)) {
+  if (check_hole && jam0 > tol && !sl.in_hole(Vec2::Zero(), theta0)) {
     out.reason = EscapeReason::OutsideHole;
     out.message = "the object is outside the discs' hole";
     return out;
@@ -328,5 +352,7 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
   }
   return out;
 }
+
+}  // namespace
 
 }  // namespace ics::kernel

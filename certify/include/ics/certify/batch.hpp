@@ -14,6 +14,7 @@ namespace ics::certify {
 struct BatchRecord {
   std::string file;
   std::string verdict;               ///< certified, critical, refuted, or invalid (the file could not be read)
+  std::string criterion;             ///< the criterion that decided ("ics", "complete"; empty when invalid)
   std::optional<int> first_failure;  ///< the first step that is not caged
   size_t steps = 0;
   double seconds = 0.0;              ///< reading and certifying, wall clock

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "ics/io/plan_io.hpp"
+#include "ics/kernel/complete.hpp"
 
 namespace ics::certify {
 
@@ -35,6 +36,12 @@ struct Witness {
   std::optional<std::array<std::string, 2>> enter, leave;
   std::string depth;
   int edge = -1;
+  /// Complete criterion, kind "escape": the object escapes at s past where pair (i, j) separates
+  /// at theta (proven); `path` is an escape path of scene poses (x, y, theta) found in floating
+  /// point for that configuration and checked by sampling (empty when none was found).
+  std::vector<std::array<double, 3>> path;
+  /// Complete criterion, kinds "unproven" and "not-caged": what could not be shown, in words.
+  std::string note;
 };
 
 /// The stage of the certifier that decided a step.
@@ -82,6 +89,7 @@ struct Report {
   int exact_steps = 0;       ///< caged steps the exact path decided
   int filter_fallbacks = 0;  ///< of those, steps the filter tried first
   bool exact_only = false;   ///< the filter was off (CertifyOptions::exact_only)
+  kernel::Criterion criterion = kernel::Criterion::Ics;  ///< the criterion that decided
 };
 
 struct CertifyOptions {
@@ -89,6 +97,8 @@ struct CertifyOptions {
   bool exact_only = false;
   /// Called after each step with (steps done, steps in all), when given.
   std::function<void(size_t, size_t)> progress;
+  /// The criterion to check; unset: the one the plan names, else the paper's (Ics).
+  std::optional<kernel::Criterion> criterion;
 };
 
 /// Certifies a plan as written: each caged step goes through the interval filter first and to

@@ -19,6 +19,9 @@ struct StepSpec {
 
 struct PlanSpec {
   std::string format = "ics-plan/1";
+  /// The caging criterion the plan was made for ("ics", "complete"; empty: not named, the
+  /// paper's). The certifier checks this one unless told otherwise.
+  std::string criterion;
   SceneSpec scene;  ///< the state before step 0
   std::vector<StepSpec> steps;
 };

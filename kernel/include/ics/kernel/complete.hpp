@@ -107,6 +107,11 @@ double scene_rounding(const Scene& scene);
 /// The complete test of a static configuration, r >= 0.
 CompleteCage caged(const Scene& scene, const CompleteOptions& options = {});
 
+/// The orientation interval of the hole at orientation theta, whatever the object's translation
+/// (the complete test without its collision and in-hole checks): for following a hole the object
+/// may have been pushed around in, and for proposing certificates to the exact certifier.
+CompleteCage hole_interval(const Scene& scene, double theta, const CompleteOptions& options = {});
+
 /// The slice functions of a configuration, for tests and pictures: in the frame where the
 /// object's centroid (here and below: the mean of its vertices) is at the origin at its scene pose.
 class CompleteSlices {

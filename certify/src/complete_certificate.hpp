@@ -1,0 +1,91 @@
+// Certificates of the complete criterion, checked in rigorous interval arithmetic on boxes (an
+// arc of orientations x an interval of one disc's motion): a jam holds, the pairs meet, no triple.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "cage_frame.hpp"
+#include "mpfi_interval.hpp"
+
+namespace ics::certify::complete {
+
+using exact::Q;
+using exact::QPoint;
+
+/// An orientation as an exact point (c, s) of the unit circle: the quarter turn nearest theta
+/// and the tangent of half the rest, rounded to a double (so c^2 + s^2 = 1 exactly). `theta`
+/// is the angle it was made from (for people and for ordering, never for a decision).
+struct Orientation {
+  Q c, s;
+  double theta = 0.0;
+};
+Orientation orientation(double theta);
+
+/// The object as the certificates see it: its polygon centred at the vertex mean, P - P, r.
+struct Body {
+  std::vector<QPoint> polygon;     ///< P - centroid, counter-clockwise
+  std::vector<QPoint> difference;  ///< P - P, counter-clockwise (exact convex hull)
+  QPoint centroid;                 ///< the vertex mean, object frame
+  Q r;
+};
+Body make_body(const std::vector<QPoint>& vertices, const Q& r);
+
+/// The discs while disc k moves: q[k] + s (to - q[k]); k = -1 for none.
+struct Motion {
+  std::array<QPoint, 3> q;
+  int k = -1;
+  QPoint to;
+  QPoint at(int i, const Q& s) const;
+};
+
+/// Orientations on the counter-clockwise arc from a to b (less than a half turn; a point when
+/// `point`), s in [s0, s1] (a point when s0 == s1).
+struct Box {
+  Orientation a, b;
+  bool point = false;
+  Q s0, s1;
+};
+
+/// The checks on number type NT (CGAL::Interval_nt inside a rounding guard, or Mpfi at the
+/// thread's precision). Each returns true only when its statement is proven for the whole box;
+/// false means "not proven" (false, or too close to call at this precision).
+///
+/// The box's orientations lie in the triangle of the arc's ends and the meeting point of their
+/// tangents, (a + b) / (1 + a.b); R(-theta) x is linear in (cos, sin) and the discs' positions
+/// are linear in s, so a convex condition holding at the 3 x 2 corners holds on the box.
+template <class NT>
+class Checker {
+ public:
+  explicit Checker(const Body& body);
+  /// Jam: the translation tau (world, of the vertex mean) puts the object within r of all three
+  /// discs, at every orientation and s of the box (the three C-obstacles share tau).
+  bool jam(const Box& box, const Motion& m, const QPoint& tau) const;
+  /// Every pair of C-obstacles meets: R(-theta)(Q_i - Q_j) lies in (P - P) (+) B(2r).
+  bool pairs_meet(const Box& box, const Motion& m) const;
+  /// No common point (a Farkas certificate): with body-frame directions n_i and weights
+  /// mu_i = n_{i+1} x n_{i+2} of one sign, sd(x, P) >= (n.x - h(n)) / |n| gives
+  /// max_i sd(R(-theta)(Q_i - tau), P) >= sum mu_i (n_i . R(-theta) Q_i - h(n_i)) / sum mu_i |n_i|
+  /// for every tau; the certificate holds when that exceeds r on the box.
+  bool no_triple(const Box& box, const Motion& m, const std::array<QPoint, 3>& normals) const;
+  /// Pair (i, j) apart at one orientation and s: n . x - h_{P-P}(n) > 2r |n| for x = R(-theta)(Q_i - Q_j).
+  bool pair_apart(int i, int j, const Orientation& e, const Motion& m, const Q& s, const QPoint& n) const;
+
+ private:
+  std::vector<std::array<NT, 2>> poly_, diff_;
+  NT r_, two_r_;
+  bool r_zero_ = true;
+  const Body* body_;
+};
+
+/// The start: the object at its pose (cos and sin of the pose angle in MPFI at rising
+/// precision) has its vertex mean strictly inside the triangle of the points w[k] of the pairs'
+/// C-obstacle intersections (each proven inside both), so the object is in a bounded component of
+/// its slice; and its orientation is strictly inside the arc from `lo` to `hi` (each sub-arc of
+/// `arcs` shorter than a half turn; the one holding the angle is given).
+bool start_enclosed(const Body& body, const std::array<QPoint, 3>& q, const exact::Pose3& pose,
+                    const std::array<QPoint, 3>& w);
+/// The pose angle lies strictly inside the arc from a to b (shorter than a half turn).
+bool angle_inside(const exact::Pose3& pose, const Orientation& a, const Orientation& b);
+
+}  // namespace ics::certify::complete

@@ -1,0 +1,469 @@
+// The complete criterion's plan walk: the floating-point kernel proposes slabs of orientations
+// (ends deep in the jam bands, the hole between), the checkers prove them on boxes of (theta, s).
+//
+// A step is certified by a chain of pieces of s, each with two orientations a < b such that
+// (J) at a and at b the three C-obstacles share a point for every s of the piece, (M) every pair
+// meets on [a, b] x piece, and (T) where the slab changes, the jam holds on the arcs between the
+// old and the new ends. Then the object's component stays between a and b (it cannot pass an
+// orientation where the slice has no bounded part) and is bounded there: caged at every instant,
+// whatever pushes the object around inside its component. The start adds (S): the object's
+// vertex mean is enclosed by the triangle of the pairs' intersection points at its pose and its
+// angle is inside the first slab. A refutation shows the hole at the object's orientation
+// surviving from the plan's start to s* (no common point, pairs meet) and, at s*, no common point
+// from there to an orientation where a pair is apart: the hole opens, the object can leave.
+#include "complete_walk.hpp"
+
+#include <CGAL/Interval_nt.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "complete_certificate.hpp"
+#include "exact_algebra.hpp"
+#include "ics/kernel/complete.hpp"
+#include "ics/kernel/escape.hpp"
+#include "interval_numbers.hpp"
+
+namespace ics::certify::complete {
+namespace {
+
+using exact::Iv;
+using exact::Mpfi;
+using exact::rational_of_double;
+namespace k = ics::kernel;
+constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+
+/// Arc pieces no longer than this (radians) before any subdivision: well below a half turn.
+constexpr double kArcPiece = 0.25;
+
+/// The ends of the base pieces of [a, b] (a < b), each no longer than kArcPiece.
+std::vector<double> arc_points(double a, double b) {
+  const int n = std::max(1, static_cast<int>(std::ceil((b - a) / kArcPiece)));
+  std::vector<double> p;
+  for (int i = 0; i < n; ++i) p.push_back(a + (b - a) * i / n);
+  p.push_back(b);
+  return p;
+}
+
+struct Slab {
+  double a = 0, b = 0;  ///< orientations of the two jammed ends (a < b)
+  double mid = 0;       ///< the middle of the hole interval they were chosen around
+};
+
+class Prover {
+ public:
+  Prover(const io::PlanSpec& plan, const exact::Frame& f)
+      : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(plan.scene)), iv_(body_) {}
+
+  const Body& body() const { return body_; }
+  int boxes = 0;
+  bool high_precision = false;
+
+  /// The floating-point scene with the discs of m at s.
+  k::Scene scene_at(const Motion& m, double s) const {
+    k::Scene sc = base_;
+    for (int i = 0; i < 3; ++i) {
+      const QPoint p = m.at(i, rational_of_double(s));
+      sc.discs[i] = {p[0].doubleValue(), p[1].doubleValue()};
+    }
+    return sc;
+  }
+
+  /// A check on the filter's intervals; at the leaves of a subdivision (`leaf`) MPFI at 128 and
+  /// 512 bits when the intervals cannot.
+  template <class F>
+  bool prove(F f, bool leaf) {
+    ++boxes;
+    {
+      CGAL::Protect_FPU_rounding<true> guard;
+      if (f(iv_)) return true;
+    }
+    if (!leaf) return false;
+    for (mpfr_prec_t p : {128, 512}) {
+      Mpfi::precision() = p;
+      const Checker<Mpfi> mp(body_);
+      const bool ok = f(mp);
+      Mpfi::precision() = 64;
+      if (ok) {
+        high_precision = true;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// The slab around theta_ref at the configuration: the hole interval, each end pushed into its
+  /// jam band to where the jam is deepest.
+  std::optional<Slab> guess(const k::Scene& sc, double theta_ref) const {
+    const k::CompleteCage c = k::hole_interval(sc, theta_ref);
+    if (c.status != k::CompleteStatus::Caged || c.whole_circle) return std::nullopt;
+    const k::CompleteSlices sl(sc);
+    Slab s;
+    s.a = deepest(sl, c.lo, -1);
+    s.b = deepest(sl, c.hi, +1);
+    s.mid = 0.5 * (c.lo + c.hi);
+    if (!(s.b - s.a < 2 * M_PI - 4 * kArcPiece)) return std::nullopt;
+    return s;
+  }
+
+  /// A common point of the C-obstacles at theta (world position of the vertex mean).
+  QPoint jam_point(const k::Scene& sc, double theta) const {
+    const k::CompleteSlices sl(sc);
+    k::OffsetFit fit;
+    sl.jam_margin(theta, &fit);
+    const k::Vec2 t = sl.origin() + k::rotate(theta, fit.u);
+    return {rational_of_double(t.x()), rational_of_double(t.y())};
+  }
+  /// A point in both C-obstacles of pair (i, j) at theta.
+  QPoint pair_point(const k::Scene& sc, double theta, int i, int j) const {
+    const k::CompleteSlices sl(sc);
+    const k::OffsetFit fit = sl.fit(theta, {i, j});
+    const k::Vec2 t = sl.origin() + k::rotate(theta, fit.u);
+    return {rational_of_double(t.x()), rational_of_double(t.y())};
+  }
+  /// The Farkas directions at theta: the outward normal of each disc's nearest feature at the
+  /// offset fit's minimiser (body frame).
+  std::array<QPoint, 3> farkas_normals(const k::Scene& sc, double theta) const {
+    const k::CompleteSlices sl(sc);
+    k::OffsetFit fit;
+    sl.jam_margin(theta, &fit);
+    std::array<QPoint, 3> n;
+    const auto& poly = sl.polygon();
+    for (int i = 0; i < 3; ++i) {
+      const k::Vec2 x = k::rotate(-theta, sl.discs()[i]) - fit.u;
+      bool vertex = false;
+      int index = 0;
+      k::signed_distance_feature(poly, x, &vertex, &index);
+      k::Vec2 d;
+      if (vertex) {
+        d = x - poly[index];
+      } else {
+        const k::Vec2 e = poly[(index + 1) % poly.size()] - poly[index];
+        d = k::Vec2(e.y(), -e.x());
+      }
+      n[i] = {rational_of_double(d.x()), rational_of_double(d.y())};
+    }
+    return n;
+  }
+
+  // --- proofs with subdivision ---
+
+  Box box(double a, double b, const Q& s0, const Q& s1) const {
+    Box bx;
+    bx.a = orientation(a);
+    bx.b = orientation(b);
+    bx.point = a == b;
+    bx.s0 = s0, bx.s1 = s1;
+    return bx;
+  }
+
+  /// (J) at orientation theta for s in [s0, s1].
+  bool jam_on(const Motion& m, double theta, double s0, double s1, int depth = 0) {
+    const double sm = 0.5 * (s0 + s1);
+    const QPoint tau = jam_point(scene_at(m, sm), theta);
+    const Box bx = box(theta, theta, rational_of_double(s0), rational_of_double(s1));
+    const bool leaf = depth >= 10 || m.k < 0;
+    if (prove([&](const auto& c) { return c.jam(bx, m, tau); }, leaf)) return true;
+    if (leaf) return false;
+    return jam_on(m, theta, s0, sm, depth + 1) && jam_on(m, theta, sm, s1, depth + 1);
+  }
+  /// (T) the jam on the arc from a to b at s.
+  bool jam_arc(const Motion& m, double a, double b, double s, int depth = 0) {
+    if (a == b) return true;
+    if (b - a > kArcPiece) return over_arc(a, b, [&](double x, double y) { return jam_arc(m, x, y, s, depth); });
+    const QPoint tau = jam_point(scene_at(m, s), 0.5 * (a + b));
+    const Q qs = rational_of_double(s);
+    const Box bx = box(a, b, qs, qs);
+    const bool leaf = depth >= 12;
+    if (prove([&](const auto& c) { return c.jam(bx, m, tau); }, leaf)) return true;
+    if (leaf) return false;
+    const double mid = 0.5 * (a + b);
+    return jam_arc(m, a, mid, s, depth + 1) && jam_arc(m, mid, b, s, depth + 1);
+  }
+  /// Splits [a, b] (a < b, or a == b) into the base pieces of arc_points and calls f on each.
+  template <class F>
+  bool over_arc(double a, double b, F f) {
+    if (a == b) return f(a, b);
+    const std::vector<double> p = arc_points(a, b);
+    for (size_t i = 0; i + 1 < p.size(); ++i)
+      if (!f(p[i], p[i + 1])) return false;
+    return true;
+  }
+  /// (M) every pair meets on [a, b] x [s0, s1].
+  bool pairs_on(const Motion& m, double a, double b, double s0, double s1, int depth = 0) {
+    const Box bx = box(a, b, rational_of_double(s0), rational_of_double(s1));
+    const bool leaf = depth >= 24;
+    if (prove([&](const auto& c) { return c.pairs_meet(bx, m); }, leaf)) return true;
+    if (leaf) return false;
+    const bool split_s = m.k >= 0 && s1 > s0 && (a == b || depth % 2 == 1);
+    if (split_s) {
+      const double sm = 0.5 * (s0 + s1);
+      return pairs_on(m, a, b, s0, sm, depth + 1) && pairs_on(m, a, b, sm, s1, depth + 1);
+    }
+    if (a == b) return false;
+    const double mid = 0.5 * (a + b);
+    return pairs_on(m, a, mid, s0, s1, depth + 1) && pairs_on(m, mid, b, s0, s1, depth + 1);
+  }
+  /// The hole exists on [a, b] x [s0, s1]: the pairs meet and no point is common to all three.
+  bool hole_on(const Motion& m, double a, double b, double s0, double s1, int depth = 0) {
+    const double tm = 0.5 * (a + b), sm = 0.5 * (s0 + s1);
+    const std::array<QPoint, 3> n = farkas_normals(scene_at(m, sm), tm);
+    const Box bx = box(a, b, rational_of_double(s0), rational_of_double(s1));
+    const bool leaf = depth >= 24;
+    if (prove([&](const auto& c) { return c.no_triple(bx, m, n) && c.pairs_meet(bx, m); }, leaf)) return true;
+    if (leaf) return false;
+    const bool split_s = m.k >= 0 && s1 > s0 && (a == b || depth % 2 == 1);
+    if (split_s)
+      return hole_on(m, a, b, s0, sm, depth + 1) && hole_on(m, a, b, sm, s1, depth + 1);
+    if (a == b) return false;
+    return hole_on(m, a, tm, s0, s1, depth + 1) && hole_on(m, tm, b, s0, s1, depth + 1);
+  }
+  /// No common point on the arc [a, b] at s (pairs may be apart).
+  bool no_triple_on(const Motion& m, double a, double b, double s, int depth = 0) {
+    const double tm = 0.5 * (a + b);
+    const std::array<QPoint, 3> n = farkas_normals(scene_at(m, s), tm);
+    const Q qs = rational_of_double(s);
+    const Box bx = box(a, b, qs, qs);
+    const bool leaf = depth >= 24;
+    if (prove([&](const auto& c) { return c.no_triple(bx, m, n); }, leaf)) return true;
+    if (leaf || a == b) return false;
+    return no_triple_on(m, a, tm, s, depth + 1) && no_triple_on(m, tm, b, s, depth + 1);
+  }
+
+  /// (J) and (M) for the slab on [s0, s1].
+  bool piece(const Motion& m, const Slab& sl, double s0, double s1) {
+    return jam_on(m, sl.a, s0, s1) && jam_on(m, sl.b, s0, s1) &&
+           over_arc(sl.a, sl.b, [&](double a, double b) { return pairs_on(m, a, b, s0, s1); });
+  }
+
+ private:
+  /// Beyond the hole's end (sigma: which way), the orientation within half a radian where the
+  /// three C-obstacles overlap most (the jam margin is least), searched on a doubling grid.
+  static double deepest(const k::CompleteSlices& sl, double end, double sigma) {
+    double best = end + sigma * 1e-9, best_v = INFINITY;
+    for (double w = 1e-7; w <= 0.5; w *= 2) {
+      const double th = end + sigma * w;
+      const double v = sl.jam_margin(th);
+      if (v < best_v) best_v = v, best = th;
+      if (v > 0 && best_v < 0) break;  // out of the band again
+    }
+    return best;
+  }
+
+  Body body_;
+  k::Scene base_;
+  Checker<Iv> iv_;
+};
+
+Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+
+Witness unproven(const std::string& why, double s) {
+  Witness w;
+  w.kind = "unproven";
+  w.s = s;
+  w.note = why;
+  return w;
+}
+
+/// Certifies one step from the slab it starts in; on success `slab` is where it ends.
+/// On failure *s_fail is where no piece could be proven.
+bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
+  double s = 0, len = 1;
+  bool fresh = false;
+  while (s < 1) {
+    const double s1 = std::min(1.0, s + len);
+    if (pr.piece(m, slab, s, s1)) {
+      s = s1;
+      len = std::min(1.0, 2 * len);
+      fresh = false;
+      continue;
+    }
+    if (!fresh) {
+      // A new slab where the proof stopped; the jam must hold between the old ends and the new.
+      const std::optional<Slab> g = pr.guess(pr.scene_at(m, s), slab.mid);
+      if (g) {
+        const double a0 = std::min(slab.a, g->a), a1 = std::max(slab.a, g->a);
+        const double b0 = std::min(slab.b, g->b), b1 = std::max(slab.b, g->b);
+        if (pr.jam_arc(m, a0, a1, s) && pr.jam_arc(m, b0, b1, s)) {
+          slab = *g;
+          fresh = true;
+          continue;
+        }
+      }
+      fresh = true;
+    }
+    len /= 2;
+    if (len < 1e-9) {
+      *s_fail = s;
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The first caged step refuted: the hole at the object's orientation survives over [0, s*]
+/// and at s* no common point from there to where a pair is apart.
+std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Pose3& pose, double theta0,
+                                    double s_fail, const k::Scene& start_scene) {
+  const double eps = 1e-9;
+  for (double frac : {1e-7, 1e-5, 1e-3, 1e-1, 1.0}) {
+    const double s_star = std::min(1.0, s_fail + frac * (1 - s_fail) + 1e-12);
+    const k::Scene sc = pr.scene_at(m, s_star);
+    const k::CompleteCage c = k::hole_interval(sc, theta0);
+    if (c.status != k::CompleteStatus::Escapes || c.reason != k::EscapeReason::Opening) continue;
+    const bool up = c.upper.kind == k::HoleEnd::Kind::Opening;
+    const k::HoleEnd& end = up ? c.upper : c.lower;
+    const double sigma = up ? 1 : -1;
+    const k::CompleteSlices sl(sc);
+    // Just past the separation: the pair apart by a small amount, the triple still empty.
+    for (double gap : {1e-4, 1e-6, 1e-8}) {
+      double th = end.theta, w = 1e-12;
+      const double target = -gap * sl.diameter();
+      while (w < 0.5 && !(sl.pair_margin(end.i, end.j, th) < target)) th = end.theta + sigma * w, w *= 1.5;
+      if (!(sl.pair_margin(end.i, end.j, th) < target)) continue;
+      // The direction that separates: from the nearest point of P - P (floating point).
+      const k::Vec2 x = k::rotate(-th, sl.discs()[end.i] - sl.discs()[end.j]);
+      bool vertex = false;
+      int index = 0;
+      const auto& diff = sl.difference_body();
+      k::signed_distance_feature(diff, x, &vertex, &index);
+      k::Vec2 d;
+      if (vertex) {
+        d = x - diff[index];
+      } else {
+        const k::Vec2 e = diff[(index + 1) % diff.size()] - diff[index];
+        d = k::Vec2(e.y(), -e.x());
+      }
+      const QPoint n{rational_of_double(d.x()), rational_of_double(d.y())};
+      const Orientation e = orientation(th);
+      const Q qs = rational_of_double(s_star);
+      if (!pr.prove([&](const auto& ch) { return ch.pair_apart(end.i, end.j, e, m, qs, n); }, true)) continue;
+      const double lo = theta0 - eps, hi = theta0 + eps;
+      if (!angle_inside(pose, orientation(lo), orientation(hi))) return std::nullopt;
+      // The hole at the object's orientation from s_from to s*. At an immobilizing start it is a
+      // point at s = 0 (no box around it is free of common points): then from a small s_from on,
+      // where the object's vertex mean is again enclosed by the pairs' triangle.
+      double s_from = -1;
+      for (double f0 : {0.0, 1e-9, 1e-6, 1e-3}) {
+        const double s0 = f0 * s_star;
+        if (s0 > 0) {
+          const k::Scene sc0 = pr.scene_at(m, s0);
+          std::array<QPoint, 3> w, q0;
+          for (int kk = 0; kk < 3; ++kk) {
+            w[kk] = pr.pair_point(sc0, theta0, kPairs[kk][0], kPairs[kk][1]);
+            q0[kk] = m.at(kk, rational_of_double(s0));
+          }
+          if (!start_enclosed(pr.body(), q0, pose, w)) continue;
+        }
+        if (pr.hole_on(m, lo, hi, s0, s_star)) {
+          s_from = s0;
+          break;
+        }
+      }
+      if (s_from < 0) return std::nullopt;
+      const double from = up ? hi : lo;
+      const double a = std::min(from, th), b = std::max(from, th);
+      if (!pr.over_arc(a, b, [&](double x0, double x1) { return pr.no_triple_on(m, x0, x1, s_star); })) continue;
+      Witness wt;
+      wt.kind = "escape";
+      if (s_from > 0)
+        wt.note = "the start is immobilizing: the hole at the object's orientation is proven from s = " +
+                  std::to_string(s_from) + " on, where the pairs' triangle encloses the object again";
+      wt.s = s_star;
+      wt.theta = th;
+      wt.i = end.i, wt.j = end.j;
+      wt.amount = -sl.pair_margin(end.i, end.j, th);
+      if (m.k >= 0) wt.disc_x = sc.discs[m.k].x(), wt.disc_y = sc.discs[m.k].y();
+      k::Scene esc = sc;
+      esc.object_pose = start_scene.object_pose;
+      const k::EscapePath path = k::escape_path(esc);
+      if (path.status == k::EscapeStatus::Found)
+        for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
+      return wt;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
+                         Report& rep, const CertifyOptions& options) {
+  Prover pr(plan, f);
+  const exact::Pose3 pose = exact::pose_of(plan.scene.object_pose);
+  const double theta0 = plan.scene.object_pose[2].value;
+  Motion still;
+  still.q = q;
+  k::Scene start_scene = pr.scene_at(still, 0);
+  // The start (S) and its slab.
+  std::optional<Slab> slab = pr.guess(start_scene, theta0);
+  bool start_ok = false;
+  if (slab) {
+    std::array<QPoint, 3> w;
+    for (int kk = 0; kk < 3; ++kk) w[kk] = pr.pair_point(start_scene, theta0, kPairs[kk][0], kPairs[kk][1]);
+    // theta0 inside one of the slab's base pieces (those the pair proofs tile it with), or inside
+    // two neighbours together when it is too close to the point between them.
+    const std::vector<double> p = arc_points(slab->a, slab->b);
+    bool inside = false;
+    for (size_t j = 0; j + 1 < p.size() && !inside; ++j) {
+      if (!(p[j] - 1e-6 <= theta0 && theta0 <= p[j + 1] + 1e-6)) continue;
+      inside = angle_inside(pose, orientation(p[j]), orientation(p[j + 1])) ||
+               (j > 0 && angle_inside(pose, orientation(p[j - 1]), orientation(p[j + 1]))) ||
+               (j + 2 < p.size() && angle_inside(pose, orientation(p[j]), orientation(p[j + 2])));
+    }
+    start_ok = inside && start_enclosed(pr.body(), q, pose, w) && pr.piece(still, *slab, 0, 0);
+  }
+  if (!start_ok) {
+    rep.start = Verdict::Refuted;
+    const k::CompleteCage c = k::caged(start_scene);
+    Witness w = c.caged() ? unproven("the start could not be proven caged", 0) : Witness{};
+    if (!c.caged()) {
+      w.kind = "not-caged";
+      w.note = c.message;
+      w.theta = theta0;
+    }
+    rep.start_witness = w;
+    rep.verdict = Verdict::Refuted;
+    rep.first_failure = static_cast<int>(first);
+  }
+  bool first_caged = true;
+  for (size_t i = first; i < plan.steps.size(); ++i) {
+    const auto& st = plan.steps[i];
+    StepReport sr;
+    sr.index = static_cast<int>(i);
+    Motion m;
+    m.q = q, m.k = st.disc;
+    m.to = {exact::rational(st.to[0].text), exact::rational(st.to[1].text)};
+    const int boxes0 = pr.boxes;
+    pr.high_precision = false;
+    if (rep.start == Verdict::Refuted || (rep.first_failure && *rep.first_failure < sr.index)) {
+      // After a failure the cage is not known: the later steps are not decided.
+      sr.verdict = Verdict::Refuted;
+      sr.witness = unproven("after an earlier failure", 0);
+    } else {
+      double s_fail = 0;
+      if (prove_step(pr, m, *slab, &s_fail)) {
+        sr.verdict = Verdict::Certified;
+      } else {
+        sr.verdict = Verdict::Refuted;
+        std::optional<Witness> w;
+        if (first_caged) w = refute_first(pr, m, pose, theta0, s_fail, start_scene);
+        sr.witness = w ? *w : unproven("neither a cage nor an escape could be proven past this s", s_fail);
+      }
+    }
+    first_caged = false;
+    sr.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
+    sr.cells = pr.boxes - boxes0;
+    if (sr.verdict == Verdict::Certified) (pr.high_precision ? rep.exact_steps : rep.filtered_steps)++;
+    if (const k::CompleteCage c = k::hole_interval(pr.scene_at(m, 1), slab ? slab->mid : theta0); c.caged())
+      sr.min_margin = c.margin;
+    q[st.disc] = m.to;
+    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    rep.verdict = worse(rep.verdict, sr.verdict);
+    rep.steps.push_back(sr);
+    if (options.progress) options.progress(i + 1, plan.steps.size());
+  }
+}
+
+}  // namespace ics::certify::complete
