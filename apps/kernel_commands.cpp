@@ -196,6 +196,30 @@ int run_exact_maxics(const std::string& path, int disc, const std::string& dir_t
   return 0;
 }
 
+/// The complete criterion's MaxICS bracketed rigorously (a certified plan below, a proven escape above).
+int run_exact_complete_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json) {
+  const io::SceneSpec spec = io::load_scene(path);
+  const size_t comma = dir_text.find(',');
+  if (comma == std::string::npos || dir_text.find(',', comma + 1) != std::string::npos)
+    throw UsageError("--dir: expected DX,DY, got \"" + dir_text + "\"");
+  const io::Number dx = io::parse_number(dir_text.substr(0, comma), "--dir");
+  const io::Number dy = io::parse_number(dir_text.substr(comma + 1), "--dir");
+  const certify::ExactMaxIcs r = certify::exact_complete_max_ics(spec, disc, dx, dy);
+  const std::string words = "the object passes between discs " + std::to_string(r.i) + " and " + std::to_string(r.j);
+  if (as_json) {
+    json j{{"max_ics", r.value},   {"interval", {r.lo, r.hi}},  {"criterion", "complete"},
+           {"disc", disc},         {"arithmetic", "exact"},     {"decided_by", certify::to_string(r.decided_by)},
+           {"fp_max_ics", r.value_double}};
+    j["event"] = {{"kind", r.event}, {"pair", {r.i, r.j}}, {"description", words}};
+    print_json(j);
+  } else {
+    std::printf("MaxICS = %s (complete criterion, rigorous bracket [%s, %s]: a certified move to the lower end, a "
+                "proven escape below the upper)\nevent: %s\n",
+                r.value.c_str(), r.lo.c_str(), r.hi.c_str(), words.c_str());
+  }
+  return 0;
+}
+
 int run_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, double tol) {
   k::Scene local;
   double scale = 1;
@@ -387,8 +411,8 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
   mx->callback([o, &action] {
     action = [o] {
       if (o->criterion == "complete") {
-        if (o->exact)
-          throw UsageError("--criterion complete: only in floating point so far (the exact complete MaxICS is not built)");
+        if (o->exact && o->exact_only) throw UsageError("--exact-only: the paper's criterion only");
+        if (o->exact) return run_exact_complete_maxics(o->scene, o->disc, o->dir, o->json);
         return run_complete_maxics(o->scene, o->disc, o->dir, o->json, o->tol);
       }
       return o->exact ? run_exact_maxics(o->scene, o->disc, o->dir, o->json, o->digits, o->exact_only)

@@ -28,6 +28,8 @@ Mpfi num<Mpfi>(const Q& q) {
 bool pos(const Iv& x) { return x.inf() > 0; }
 bool pos(const Mpfi& x) { return x.sign() > 0; }
 Iv root(const Iv& x) { return CGAL::sqrt(x); }
+Iv vmax(const Iv& a, const Iv& b) { return Iv(std::max(a.inf(), b.inf()), std::max(a.sup(), b.sup())); }
+Mpfi vmax(const Mpfi& a, const Mpfi& b) { return -Mpfi::min(-a, -b); }
 Mpfi root(const Mpfi& x) { return Mpfi::sqrt(x); }
 
 template <class NT>
@@ -81,25 +83,86 @@ bool in_offset(const std::vector<V2<NT>>& poly, const NT& rho, bool rho_zero, co
   return false;
 }
 
-/// The corners of the triangle holding the box's orientations (empty: the arc is not shorter
-/// than a half turn, nothing is proven on it).
-std::vector<QPoint> arc_corners(const Box& box) {
-  const QPoint a{box.a.c, box.a.s}, b{box.b.c, box.b.s};
+template <class NT>
+NT dnum(double d);
+template <>
+Iv dnum<Iv>(double d) {
+  return Iv(d);
+}
+template <>
+Mpfi dnum<Mpfi>(double d) {
+  return Mpfi(d);
+}
+
+/// The exact unit vector of an orientation, enclosed.
+template <class NT>
+V2<NT> unit(const Orientation& o) {
+  const NT t = dnum<NT>(o.t), one = dnum<NT>(1.0), d = one + t * t;
+  NT c = (one - t * t) / d, s = dnum<NT>(2.0) * t / d;
+  switch (o.quarter) {
+    case 1: return {-s, c};
+    case 2: return {-c, -s};
+    case 3: return {s, -c};
+    default: return {c, s};
+  }
+}
+
+/// The corners of the triangle holding the box's orientations (empty: the arc is not proven
+/// shorter than a half turn, nothing is proven on it).
+template <class NT>
+std::vector<V2<NT>> arc_corners(const Box& box) {
+  const V2<NT> a = unit<NT>(box.a);
   if (box.point) return {a};
-  if (!(qcross(a, b) > Q(0))) return {};
-  const Q k = Q(1) + qdot(a, b);
+  const V2<NT> b = unit<NT>(box.b);
+  if (!pos(cross(a, b))) return {};
+  const NT k = dnum<NT>(1.0) + a[0] * b[0] + a[1] * b[1];
   return {a, b, {(a[0] + b[0]) / k, (a[1] + b[1]) / k}};
 }
-std::vector<Q> s_values(const Box& box, bool moves) {
+std::vector<double> s_values(const Box& box, bool moves) {
   if (!moves || box.s0 == box.s1) return {box.s0};
   return {box.s0, box.s1};
 }
 constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {2, 0}};
 
-Q support(const std::vector<QPoint>& poly, const QPoint& n) {
-  Q h = qdot(n, poly[0]);
-  for (const QPoint& v : poly) h = std::max(h, qdot(n, v));
+/// An enclosure of max_v n . v (its upper end bounds the support from above).
+template <class NT>
+NT support(const std::vector<V2<NT>>& poly, const V2<NT>& n) {
+  NT h = n[0] * poly[0][0] + n[1] * poly[0][1];
+  for (const V2<NT>& v : poly) {
+    const NT x = n[0] * v[0] + n[1] * v[1];
+    h = vmax(h, x);
+  }
   return h;
+}
+
+/// The discs of a motion in NT: the centres and the moving one's displacement.
+template <class NT>
+struct MotionNT {
+  std::array<V2<NT>, 3> q;
+  V2<NT> d;
+  int k;
+  explicit MotionNT(const Motion& m);
+  V2<NT> at(int i, double s) const {
+    if (i != k) return q[i];
+    const NT sn = dnum<NT>(s);
+    return {q[i][0] + sn * d[0], q[i][1] + sn * d[1]};
+  }
+};
+template <>
+MotionNT<Mpfi>::MotionNT(const Motion& m) : k(m.k) {
+  for (int i = 0; i < 3; ++i) q[i] = vnum<Mpfi>(m.q[i]);
+  d = k >= 0 ? vnum<Mpfi>(qsub(m.to, m.q[k])) : V2<Mpfi>{Mpfi(0), Mpfi(0)};
+}
+template <>
+MotionNT<Iv>::MotionNT(const Motion& m) : k(m.k) {
+  const auto& e = m.enclosures();  // converting a BigRat to an interval is costly: once per motion
+  for (int i = 0; i < 3; ++i) q[i] = {Iv(e[i][0]), Iv(e[i][1])};
+  d = {Iv(e[3][0]), Iv(e[3][1])};
+}
+
+template <class NT>
+V2<NT> vsub(const V2<NT>& a, const V2<NT>& b) {
+  return {a[0] - b[0], a[1] - b[1]};
 }
 
 }  // namespace
@@ -107,17 +170,11 @@ Q support(const std::vector<QPoint>& poly, const QPoint& n) {
 Orientation orientation(double theta) {
   const double quarter = M_PI / 2;
   const long k = std::lround(theta / quarter);
-  const double phi = theta - static_cast<double>(k) * quarter;
-  const Q t = exact::rational_of_double(std::tan(phi / 2));
-  const Q d = Q(1) + t * t;
-  Q c = (Q(1) - t * t) / d, s = Q(2) * t / d;
-  switch (((k % 4) + 4) % 4) {
-    case 1: std::tie(c, s) = std::make_pair(-s, c); break;
-    case 2: std::tie(c, s) = std::make_pair(-c, -s); break;
-    case 3: std::tie(c, s) = std::make_pair(s, -c); break;
-    default: break;
-  }
-  return {c, s, theta};
+  Orientation o;
+  o.t = std::tan((theta - static_cast<double>(k) * quarter) / 2);
+  o.quarter = static_cast<int>(((k % 4) + 4) % 4);
+  o.theta = theta;
+  return o;
 }
 
 Body make_body(const std::vector<QPoint>& vertices, const Q& r) {
@@ -154,6 +211,26 @@ QPoint Motion::at(int i, const Q& s) const {
   return {q[i][0] + s * (to[0] - q[i][0]), q[i][1] + s * (to[1] - q[i][1])};
 }
 
+std::array<double, 2> Motion::approx(int i, double s) const {
+  if (!approx_set_) {
+    for (int j = 0; j < 3; ++j) qd_[j] = {q[j][0].doubleValue(), q[j][1].doubleValue()};
+    if (k >= 0) td_ = {to[0].doubleValue(), to[1].doubleValue()};
+    approx_set_ = true;
+  }
+  if (i != k) return qd_[i];
+  return {qd_[i][0] + s * (td_[0] - qd_[i][0]), qd_[i][1] + s * (td_[1] - qd_[i][1])};
+}
+
+const std::array<Motion::Enclosure, 4>& Motion::enclosures() const {
+  if (!enclosures_set_) {
+    for (int j = 0; j < 3; ++j) enc_[j] = {CGAL::to_interval(q[j][0]), CGAL::to_interval(q[j][1])};
+    const QPoint d = k >= 0 ? qsub(to, q[k]) : QPoint{Q(0), Q(0)};
+    enc_[3] = {CGAL::to_interval(d[0]), CGAL::to_interval(d[1])};
+    enclosures_set_ = true;
+  }
+  return enc_;
+}
+
 template <class NT>
 Checker<NT>::Checker(const Body& body) : body_(&body) {
   for (const QPoint& v : body.polygon) poly_.push_back(vnum<NT>(v));
@@ -164,14 +241,14 @@ Checker<NT>::Checker(const Body& body) : body_(&body) {
 }
 
 template <class NT>
-bool Checker<NT>::jam(const Box& box, const Motion& m, const QPoint& tau) const {
-  const std::vector<QPoint> corners = arc_corners(box);
-  if (corners.empty()) return false;
-  std::vector<V2<NT>> es;
-  for (const QPoint& e : corners) es.push_back(vnum<NT>(e));
+bool Checker<NT>::jam(const Box& box, const Motion& m, const DPoint& tau) const {
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  const MotionNT<NT> mn(m);
+  const V2<NT> t{dnum<NT>(tau[0]), dnum<NT>(tau[1])};
   for (int i = 0; i < 3; ++i)
-    for (const Q& s : s_values(box, i == m.k)) {
-      const V2<NT> w = vnum<NT>(qsub(m.at(i, s), tau));
+    for (double s : s_values(box, i == m.k)) {
+      const V2<NT> w = vsub(mn.at(i, s), t);
       for (const V2<NT>& e : es)
         if (!in_offset(poly_, r_, r_zero_, unrotate(e, w))) return false;
     }
@@ -180,14 +257,13 @@ bool Checker<NT>::jam(const Box& box, const Motion& m, const QPoint& tau) const 
 
 template <class NT>
 bool Checker<NT>::pairs_meet(const Box& box, const Motion& m) const {
-  const std::vector<QPoint> corners = arc_corners(box);
-  if (corners.empty()) return false;
-  std::vector<V2<NT>> es;
-  for (const QPoint& e : corners) es.push_back(vnum<NT>(e));
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  const MotionNT<NT> mn(m);
   for (const auto& pr : kPairs) {
     const int i = pr[0], j = pr[1];
-    for (const Q& s : s_values(box, i == m.k || j == m.k)) {
-      const V2<NT> w = vnum<NT>(qsub(m.at(i, s), m.at(j, s)));
+    for (double s : s_values(box, i == m.k || j == m.k)) {
+      const V2<NT> w = vsub(mn.at(i, s), mn.at(j, s));
       for (const V2<NT>& e : es)
         if (!in_offset(diff_, two_r_, r_zero_, unrotate(e, w))) return false;
     }
@@ -196,47 +272,48 @@ bool Checker<NT>::pairs_meet(const Box& box, const Motion& m) const {
 }
 
 template <class NT>
-bool Checker<NT>::no_triple(const Box& box, const Motion& m, const std::array<QPoint, 3>& n) const {
-  const std::vector<QPoint> corners = arc_corners(box);
-  if (corners.empty()) return false;
-  std::array<Q, 3> mu;
-  for (int i = 0; i < 3; ++i) mu[i] = qcross(n[(i + 1) % 3], n[(i + 2) % 3]);
+bool Checker<NT>::no_triple(const Box& box, const Motion& m, const std::array<DPoint, 3>& n) const {
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  std::array<V2<NT>, 3> nn;
+  for (int i = 0; i < 3; ++i) nn[i] = {dnum<NT>(n[i][0]), dnum<NT>(n[i][1])};
+  std::array<NT, 3> mu;
   int sg = 0;
-  for (const Q& x : mu) {
-    const int si = x > Q(0) ? 1 : x < Q(0) ? -1 : 0;
+  for (int i = 0; i < 3; ++i) {
+    mu[i] = cross(nn[(i + 1) % 3], nn[(i + 2) % 3]);
+    const int si = pos(mu[i]) ? 1 : pos(-mu[i]) ? -1 : 0;
     if (si == 0 || (sg != 0 && si != sg)) return false;
     sg = si;
   }
   if (sg < 0)
-    for (Q& x : mu) x = -x;
-  std::array<V2<NT>, 3> nn;
-  NT constant = num<NT>(Q(0)), lens = num<NT>(Q(0));
+    for (NT& x : mu) x = -x;
+  NT constant = dnum<NT>(0.0), lens = dnum<NT>(0.0);
   for (int i = 0; i < 3; ++i) {
-    nn[i] = vnum<NT>(n[i]);
-    constant = constant - num<NT>(mu[i] * support(body_->polygon, n[i]));
-    lens = lens + num<NT>(mu[i]) * root(num<NT>(qdot(n[i], n[i])));
+    constant = constant - mu[i] * support(poly_, nn[i]);
+    lens = lens + mu[i] * root(nn[i][0] * nn[i][0] + nn[i][1] * nn[i][1]);
   }
   constant = constant - r_ * lens;
-  // sum mu_i n_i = 0: the bound does not change when every Q_i is taken relative to m.q[0].
-  for (const QPoint& ec : corners) {
-    const V2<NT> e = vnum<NT>(ec);
-    for (const Q& s : s_values(box, m.k >= 0)) {
+  // sum mu_i n_i = 0 (exactly, for the exact mu): the bound does not change when every Q_i is
+  // taken relative to disc 0's start, which keeps the intervals narrow far from the origin.
+  const MotionNT<NT> mn(m);
+  for (const V2<NT>& e : es)
+    for (double s : s_values(box, m.k >= 0)) {
       NT b = constant;
       for (int i = 0; i < 3; ++i) {
-        const V2<NT> x = unrotate(e, vnum<NT>(qsub(m.at(i, s), m.q[0])));
-        b = b + num<NT>(mu[i]) * (nn[i][0] * x[0] + nn[i][1] * x[1]);
+        const V2<NT> x = unrotate(e, vsub(mn.at(i, s), mn.q[0]));
+        b = b + mu[i] * (nn[i][0] * x[0] + nn[i][1] * x[1]);
       }
       if (!pos(b)) return false;
     }
-  }
   return true;
 }
 
 template <class NT>
-bool Checker<NT>::pair_apart(int i, int j, const Orientation& e, const Motion& m, const Q& s, const QPoint& n) const {
-  const V2<NT> x = unrotate(vnum<NT>({e.c, e.s}), vnum<NT>(qsub(m.at(i, s), m.at(j, s))));
-  const V2<NT> nn = vnum<NT>(n);
-  return pos(nn[0] * x[0] + nn[1] * x[1] - num<NT>(support(body_->difference, n)) - two_r_ * root(num<NT>(qdot(n, n))));
+bool Checker<NT>::pair_apart(int i, int j, const Orientation& e, const Motion& m, double s, const DPoint& n) const {
+  const MotionNT<NT> mn(m);
+  const V2<NT> x = unrotate(unit<NT>(e), vsub(mn.at(i, s), mn.at(j, s)));
+  const V2<NT> nn{dnum<NT>(n[0]), dnum<NT>(n[1])};
+  return pos(nn[0] * x[0] + nn[1] * x[1] - support(diff_, nn) - two_r_ * root(nn[0] * nn[0] + nn[1] * nn[1]));
 }
 
 template class Checker<Iv>;
@@ -256,7 +333,7 @@ bool at_rising_precision(F f) {
 }  // namespace
 
 bool start_enclosed(const Body& body, const std::array<QPoint, 3>& q, const exact::Pose3& pose,
-                    const std::array<QPoint, 3>& w) {
+                    const std::array<DPoint, 3>& wd) {
   return at_rising_precision([&] {
     const Mpfi th(pose.theta);
     const V2<Mpfi> e{Mpfi::cos(th), Mpfi::sin(th)};
@@ -265,12 +342,14 @@ bool start_enclosed(const Body& body, const std::array<QPoint, 3>& q, const exac
     const Mpfi r(body.r);
     const V2<Mpfi> c = vnum<Mpfi>(body.centroid);
     const V2<Mpfi> tau{Mpfi(pose.x) + c[0] * e[0] - c[1] * e[1], Mpfi(pose.y) + c[0] * e[1] + c[1] * e[0]};
+    std::array<V2<Mpfi>, 3> w;
+    for (int k = 0; k < 3; ++k) w[k] = {Mpfi(wd[k][0]), Mpfi(wd[k][1])};
     for (int k = 0; k < 3; ++k)
       for (int i : kPairs[k])
-        if (!in_offset(poly, r, body.r == Q(0), unrotate(e, vnum<Mpfi>(qsub(q[i], w[k]))))) return false;
+        if (!in_offset(poly, r, body.r == Q(0), unrotate(e, vsub(vnum<Mpfi>(q[i]), w[k])))) return false;
     int sg = 0;
     for (int k = 0; k < 3; ++k) {
-      const V2<Mpfi> a = vnum<Mpfi>(w[k]), b = vnum<Mpfi>(w[(k + 1) % 3]);
+      const V2<Mpfi> a = w[k], b = w[(k + 1) % 3];
       const Mpfi t = cross<Mpfi>({b[0] - a[0], b[1] - a[1]}, {tau[0] - a[0], tau[1] - a[1]});
       const int si = t.sign();
       if (si == 0 || (sg != 0 && si != sg)) return false;
@@ -281,11 +360,10 @@ bool start_enclosed(const Body& body, const std::array<QPoint, 3>& q, const exac
 }
 
 bool angle_inside(const exact::Pose3& pose, const Orientation& a, const Orientation& b) {
-  if (!(qcross({a.c, a.s}, {b.c, b.s}) > Q(0))) return false;
   return at_rising_precision([&] {
     const Mpfi th(pose.theta);
-    const V2<Mpfi> e{Mpfi::cos(th), Mpfi::sin(th)};
-    return pos(cross(vnum<Mpfi>({a.c, a.s}), e)) && pos(cross(e, vnum<Mpfi>({b.c, b.s})));
+    const V2<Mpfi> e{Mpfi::cos(th), Mpfi::sin(th)}, ua = unit<Mpfi>(a), ub = unit<Mpfi>(b);
+    return pos(cross(ua, ub)) && pos(cross(ua, e)) && pos(cross(e, ub));
   });
 }
 

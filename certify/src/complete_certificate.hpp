@@ -13,11 +13,13 @@ namespace ics::certify::complete {
 using exact::Q;
 using exact::QPoint;
 
-/// An orientation as an exact point (c, s) of the unit circle: the quarter turn nearest theta
-/// and the tangent of half the rest, rounded to a double (so c^2 + s^2 = 1 exactly). `theta`
-/// is the angle it was made from (for people and for ordering, never for a decision).
+/// An orientation as an exact point of the unit circle: the quarter turn nearest theta and t,
+/// the tangent of half the rest rounded to a double; the point is R(quarter pi/2) applied to
+/// ((1 - t^2), 2t) / (1 + t^2) (rational: c^2 + s^2 = 1 exactly, enclosed by the checkers'
+/// intervals). `theta` is the angle it was made from (for people, never for a decision).
 struct Orientation {
-  Q c, s;
+  double t = 0.0;
+  int quarter = 0;
   double theta = 0.0;
 };
 Orientation orientation(double theta);
@@ -37,15 +39,29 @@ struct Motion {
   int k = -1;
   QPoint to;
   QPoint at(int i, const Q& s) const;
+  /// Approximate centres (for proposing certificates).
+  std::array<double, 2> approx(int i, double s) const;
+  /// Enclosures [inf, sup] of the centres' and of the displacement's coordinates (computed once).
+  using Enclosure = std::array<std::pair<double, double>, 2>;
+  const std::array<Enclosure, 4>& enclosures() const;
+
+ private:
+  mutable bool enclosures_set_ = false;
+  mutable std::array<Enclosure, 4> enc_{};
+  mutable bool approx_set_ = false;
+  mutable std::array<std::array<double, 2>, 3> qd_{};
+  mutable std::array<double, 2> td_{};
 };
 
 /// Orientations on the counter-clockwise arc from a to b (less than a half turn; a point when
-/// `point`), s in [s0, s1] (a point when s0 == s1).
+/// `point`), s in [s0, s1] (a point when s0 == s1; doubles, exact binary rationals).
 struct Box {
   Orientation a, b;
   bool point = false;
-  Q s0, s1;
+  double s0 = 0, s1 = 0;
 };
+/// A point or direction proposed in floating point (its doubles are taken exactly).
+using DPoint = std::array<double, 2>;
 
 /// The checks on number type NT (CGAL::Interval_nt inside a rounding guard, or Mpfi at the
 /// thread's precision). Each returns true only when its statement is proven for the whole box;
@@ -60,16 +76,16 @@ class Checker {
   explicit Checker(const Body& body);
   /// Jam: the translation tau (world, of the vertex mean) puts the object within r of all three
   /// discs, at every orientation and s of the box (the three C-obstacles share tau).
-  bool jam(const Box& box, const Motion& m, const QPoint& tau) const;
+  bool jam(const Box& box, const Motion& m, const DPoint& tau) const;
   /// Every pair of C-obstacles meets: R(-theta)(Q_i - Q_j) lies in (P - P) (+) B(2r).
   bool pairs_meet(const Box& box, const Motion& m) const;
   /// No common point (a Farkas certificate): with body-frame directions n_i and weights
   /// mu_i = n_{i+1} x n_{i+2} of one sign, sd(x, P) >= (n.x - h(n)) / |n| gives
   /// max_i sd(R(-theta)(Q_i - tau), P) >= sum mu_i (n_i . R(-theta) Q_i - h(n_i)) / sum mu_i |n_i|
   /// for every tau; the certificate holds when that exceeds r on the box.
-  bool no_triple(const Box& box, const Motion& m, const std::array<QPoint, 3>& normals) const;
+  bool no_triple(const Box& box, const Motion& m, const std::array<DPoint, 3>& normals) const;
   /// Pair (i, j) apart at one orientation and s: n . x - h_{P-P}(n) > 2r |n| for x = R(-theta)(Q_i - Q_j).
-  bool pair_apart(int i, int j, const Orientation& e, const Motion& m, const Q& s, const QPoint& n) const;
+  bool pair_apart(int i, int j, const Orientation& e, const Motion& m, double s, const DPoint& n) const;
 
  private:
   std::vector<std::array<NT, 2>> poly_, diff_;
@@ -84,7 +100,7 @@ class Checker {
 /// its slice; and its orientation is strictly inside the arc from `lo` to `hi` (each sub-arc of
 /// `arcs` shorter than a half turn; the one holding the angle is given).
 bool start_enclosed(const Body& body, const std::array<QPoint, 3>& q, const exact::Pose3& pose,
-                    const std::array<QPoint, 3>& w);
+                    const std::array<DPoint, 3>& w);
 /// The pose angle lies strictly inside the arc from a to b (shorter than a half turn).
 bool angle_inside(const exact::Pose3& pose, const Orientation& a, const Orientation& b);
 

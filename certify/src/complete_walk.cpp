@@ -24,6 +24,7 @@
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/escape.hpp"
 #include "interval_numbers.hpp"
+#include "ics/io/error.hpp"
 
 namespace ics::certify::complete {
 namespace {
@@ -53,8 +54,8 @@ struct Slab {
 
 class Prover {
  public:
-  Prover(const io::PlanSpec& plan, const exact::Frame& f)
-      : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(plan.scene)), iv_(body_) {}
+  Prover(const io::SceneSpec& scene, const exact::Frame& f)
+      : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_) {}
 
   const Body& body() const { return body_; }
   int boxes = 0;
@@ -64,8 +65,8 @@ class Prover {
   k::Scene scene_at(const Motion& m, double s) const {
     k::Scene sc = base_;
     for (int i = 0; i < 3; ++i) {
-      const QPoint p = m.at(i, rational_of_double(s));
-      sc.discs[i] = {p[0].doubleValue(), p[1].doubleValue()};
+      const auto p = m.approx(i, s);
+      sc.discs[i] = {p[0], p[1]};
     }
     return sc;
   }
@@ -108,27 +109,27 @@ class Prover {
   }
 
   /// A common point of the C-obstacles at theta (world position of the vertex mean).
-  QPoint jam_point(const k::Scene& sc, double theta) const {
+  DPoint jam_point(const k::Scene& sc, double theta) const {
     const k::CompleteSlices sl(sc);
     k::OffsetFit fit;
     sl.jam_margin(theta, &fit);
     const k::Vec2 t = sl.origin() + k::rotate(theta, fit.u);
-    return {rational_of_double(t.x()), rational_of_double(t.y())};
+    return {t.x(), t.y()};
   }
   /// A point in both C-obstacles of pair (i, j) at theta.
-  QPoint pair_point(const k::Scene& sc, double theta, int i, int j) const {
+  DPoint pair_point(const k::Scene& sc, double theta, int i, int j) const {
     const k::CompleteSlices sl(sc);
     const k::OffsetFit fit = sl.fit(theta, {i, j});
     const k::Vec2 t = sl.origin() + k::rotate(theta, fit.u);
-    return {rational_of_double(t.x()), rational_of_double(t.y())};
+    return {t.x(), t.y()};
   }
   /// The Farkas directions at theta: the outward normal of each disc's nearest feature at the
   /// offset fit's minimiser (body frame).
-  std::array<QPoint, 3> farkas_normals(const k::Scene& sc, double theta) const {
+  std::array<DPoint, 3> farkas_normals(const k::Scene& sc, double theta) const {
     const k::CompleteSlices sl(sc);
     k::OffsetFit fit;
     sl.jam_margin(theta, &fit);
-    std::array<QPoint, 3> n;
+    std::array<DPoint, 3> n;
     const auto& poly = sl.polygon();
     for (int i = 0; i < 3; ++i) {
       const k::Vec2 x = k::rotate(-theta, sl.discs()[i]) - fit.u;
@@ -142,14 +143,14 @@ class Prover {
         const k::Vec2 e = poly[(index + 1) % poly.size()] - poly[index];
         d = k::Vec2(e.y(), -e.x());
       }
-      n[i] = {rational_of_double(d.x()), rational_of_double(d.y())};
+      n[i] = {d.x(), d.y()};
     }
     return n;
   }
 
   // --- proofs with subdivision ---
 
-  Box box(double a, double b, const Q& s0, const Q& s1) const {
+  Box box(double a, double b, double s0, double s1) const {
     Box bx;
     bx.a = orientation(a);
     bx.b = orientation(b);
@@ -161,8 +162,8 @@ class Prover {
   /// (J) at orientation theta for s in [s0, s1].
   bool jam_on(const Motion& m, double theta, double s0, double s1, int depth = 0) {
     const double sm = 0.5 * (s0 + s1);
-    const QPoint tau = jam_point(scene_at(m, sm), theta);
-    const Box bx = box(theta, theta, rational_of_double(s0), rational_of_double(s1));
+    const DPoint tau = jam_point(scene_at(m, sm), theta);
+    const Box bx = box(theta, theta, s0, s1);
     const bool leaf = depth >= 10 || m.k < 0;
     if (prove([&](const auto& c) { return c.jam(bx, m, tau); }, leaf)) return true;
     if (leaf) return false;
@@ -172,9 +173,8 @@ class Prover {
   bool jam_arc(const Motion& m, double a, double b, double s, int depth = 0) {
     if (a == b) return true;
     if (b - a > kArcPiece) return over_arc(a, b, [&](double x, double y) { return jam_arc(m, x, y, s, depth); });
-    const QPoint tau = jam_point(scene_at(m, s), 0.5 * (a + b));
-    const Q qs = rational_of_double(s);
-    const Box bx = box(a, b, qs, qs);
+    const DPoint tau = jam_point(scene_at(m, s), 0.5 * (a + b));
+    const Box bx = box(a, b, s, s);
     const bool leaf = depth >= 12;
     if (prove([&](const auto& c) { return c.jam(bx, m, tau); }, leaf)) return true;
     if (leaf) return false;
@@ -192,7 +192,7 @@ class Prover {
   }
   /// (M) every pair meets on [a, b] x [s0, s1].
   bool pairs_on(const Motion& m, double a, double b, double s0, double s1, int depth = 0) {
-    const Box bx = box(a, b, rational_of_double(s0), rational_of_double(s1));
+    const Box bx = box(a, b, s0, s1);
     const bool leaf = depth >= 24;
     if (prove([&](const auto& c) { return c.pairs_meet(bx, m); }, leaf)) return true;
     if (leaf) return false;
@@ -208,8 +208,8 @@ class Prover {
   /// The hole exists on [a, b] x [s0, s1]: the pairs meet and no point is common to all three.
   bool hole_on(const Motion& m, double a, double b, double s0, double s1, int depth = 0) {
     const double tm = 0.5 * (a + b), sm = 0.5 * (s0 + s1);
-    const std::array<QPoint, 3> n = farkas_normals(scene_at(m, sm), tm);
-    const Box bx = box(a, b, rational_of_double(s0), rational_of_double(s1));
+    const std::array<DPoint, 3> n = farkas_normals(scene_at(m, sm), tm);
+    const Box bx = box(a, b, s0, s1);
     const bool leaf = depth >= 24;
     if (prove([&](const auto& c) { return c.no_triple(bx, m, n) && c.pairs_meet(bx, m); }, leaf)) return true;
     if (leaf) return false;
@@ -222,9 +222,8 @@ class Prover {
   /// No common point on the arc [a, b] at s (pairs may be apart).
   bool no_triple_on(const Motion& m, double a, double b, double s, int depth = 0) {
     const double tm = 0.5 * (a + b);
-    const std::array<QPoint, 3> n = farkas_normals(scene_at(m, s), tm);
-    const Q qs = rational_of_double(s);
-    const Box bx = box(a, b, qs, qs);
+    const std::array<DPoint, 3> n = farkas_normals(scene_at(m, s), tm);
+    const Box bx = box(a, b, s, s);
     const bool leaf = depth >= 24;
     if (prove([&](const auto& c) { return c.no_triple(bx, m, n); }, leaf)) return true;
     if (leaf || a == b) return false;
@@ -305,7 +304,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
 /// The first caged step refuted: the hole at the object's orientation survives over [0, s*]
 /// and at s* no common point from there to where a pair is apart.
 std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Pose3& pose, double theta0,
-                                    double s_fail, const k::Scene& start_scene) {
+                                    double s_fail, const k::Scene& start_scene, bool with_path) {
   const double eps = 1e-9;
   for (double frac : {1e-7, 1e-5, 1e-3, 1e-1, 1.0}) {
     const double s_star = std::min(1.0, s_fail + frac * (1 - s_fail) + 1e-12);
@@ -317,7 +316,7 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
     const double sigma = up ? 1 : -1;
     const k::CompleteSlices sl(sc);
     // Just past the separation: the pair apart by a small amount, the triple still empty.
-    for (double gap : {1e-4, 1e-6, 1e-8}) {
+    for (double gap : {1e-4, 1e-6, 1e-8, 1e-10, 1e-12}) {
       double th = end.theta, w = 1e-12;
       const double target = -gap * sl.diameter();
       while (w < 0.5 && !(sl.pair_margin(end.i, end.j, th) < target)) th = end.theta + sigma * w, w *= 1.5;
@@ -335,10 +334,9 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
         const k::Vec2 e = diff[(index + 1) % diff.size()] - diff[index];
         d = k::Vec2(e.y(), -e.x());
       }
-      const QPoint n{rational_of_double(d.x()), rational_of_double(d.y())};
+      const DPoint n{d.x(), d.y()};
       const Orientation e = orientation(th);
-      const Q qs = rational_of_double(s_star);
-      if (!pr.prove([&](const auto& ch) { return ch.pair_apart(end.i, end.j, e, m, qs, n); }, true)) continue;
+      if (!pr.prove([&](const auto& ch) { return ch.pair_apart(end.i, end.j, e, m, s_star, n); }, true)) continue;
       const double lo = theta0 - eps, hi = theta0 + eps;
       if (!angle_inside(pose, orientation(lo), orientation(hi))) return std::nullopt;
       // The hole at the object's orientation from s_from to s*. At an immobilizing start it is a
@@ -349,10 +347,11 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
         const double s0 = f0 * s_star;
         if (s0 > 0) {
           const k::Scene sc0 = pr.scene_at(m, s0);
-          std::array<QPoint, 3> w, q0;
+          std::array<DPoint, 3> w;
+          std::array<QPoint, 3> q0;
           for (int kk = 0; kk < 3; ++kk) {
             w[kk] = pr.pair_point(sc0, theta0, kPairs[kk][0], kPairs[kk][1]);
-            q0[kk] = m.at(kk, rational_of_double(s0));
+            q0[kk] = m.at(kk, Q(s0));  // the double s0 exactly
           }
           if (!start_enclosed(pr.body(), q0, pose, w)) continue;
         }
@@ -375,14 +374,40 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
       wt.i = end.i, wt.j = end.j;
       wt.amount = -sl.pair_margin(end.i, end.j, th);
       if (m.k >= 0) wt.disc_x = sc.discs[m.k].x(), wt.disc_y = sc.discs[m.k].y();
-      k::Scene esc = sc;
-      esc.object_pose = start_scene.object_pose;
-      const k::EscapePath path = k::escape_path(esc);
-      if (path.status == k::EscapeStatus::Found)
-        for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
+      if (with_path) {
+        k::Scene esc = sc;
+        esc.object_pose = start_scene.object_pose;
+        const k::EscapePath path = k::escape_path(esc);
+        if (path.status == k::EscapeStatus::Found)
+          for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
+      }
       return wt;
     }
   }
+  return std::nullopt;
+}
+
+/// (S) with the first slab: the object at its pose is enclosed and inside the slab, whose ends are
+/// jammed and whose pairs meet at the start.
+std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, const exact::Pose3& pose, double theta0) {
+  Motion still;
+  still.q = q;
+  const k::Scene start_scene = pr.scene_at(still, 0);
+  std::optional<Slab> slab = pr.guess(start_scene, theta0);
+  if (!slab) return std::nullopt;
+  std::array<DPoint, 3> w;
+  for (int kk = 0; kk < 3; ++kk) w[kk] = pr.pair_point(start_scene, theta0, kPairs[kk][0], kPairs[kk][1]);
+  // theta0 inside one of the slab's base pieces (those the pair proofs tile it with), or inside
+  // two neighbours together when it is too close to the point between them.
+  const std::vector<double> p = arc_points(slab->a, slab->b);
+  bool inside = false;
+  for (size_t j = 0; j + 1 < p.size() && !inside; ++j) {
+    if (!(p[j] - 1e-6 <= theta0 && theta0 <= p[j + 1] + 1e-6)) continue;
+    inside = angle_inside(pose, orientation(p[j]), orientation(p[j + 1])) ||
+             (j > 0 && angle_inside(pose, orientation(p[j - 1]), orientation(p[j + 1]))) ||
+             (j + 2 < p.size() && angle_inside(pose, orientation(p[j]), orientation(p[j + 2])));
+  }
+  if (inside && start_enclosed(pr.body(), q, pose, w) && pr.piece(still, *slab, 0, 0)) return slab;
   return std::nullopt;
 }
 
@@ -390,30 +415,15 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
 
 void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
                          Report& rep, const CertifyOptions& options) {
-  Prover pr(plan, f);
+  Prover pr(plan.scene, f);
   const exact::Pose3 pose = exact::pose_of(plan.scene.object_pose);
   const double theta0 = plan.scene.object_pose[2].value;
   Motion still;
   still.q = q;
-  k::Scene start_scene = pr.scene_at(still, 0);
+  const k::Scene start_scene = pr.scene_at(still, 0);
   // The start (S) and its slab.
-  std::optional<Slab> slab = pr.guess(start_scene, theta0);
-  bool start_ok = false;
-  if (slab) {
-    std::array<QPoint, 3> w;
-    for (int kk = 0; kk < 3; ++kk) w[kk] = pr.pair_point(start_scene, theta0, kPairs[kk][0], kPairs[kk][1]);
-    // theta0 inside one of the slab's base pieces (those the pair proofs tile it with), or inside
-    // two neighbours together when it is too close to the point between them.
-    const std::vector<double> p = arc_points(slab->a, slab->b);
-    bool inside = false;
-    for (size_t j = 0; j + 1 < p.size() && !inside; ++j) {
-      if (!(p[j] - 1e-6 <= theta0 && theta0 <= p[j + 1] + 1e-6)) continue;
-      inside = angle_inside(pose, orientation(p[j]), orientation(p[j + 1])) ||
-               (j > 0 && angle_inside(pose, orientation(p[j - 1]), orientation(p[j + 1]))) ||
-               (j + 2 < p.size() && angle_inside(pose, orientation(p[j]), orientation(p[j + 2])));
-    }
-    start_ok = inside && start_enclosed(pr.body(), q, pose, w) && pr.piece(still, *slab, 0, 0);
-  }
+  std::optional<Slab> slab = prove_start(pr, q, pose, theta0);
+  const bool start_ok = slab.has_value();
   if (!start_ok) {
     rep.start = Verdict::Refuted;
     const k::CompleteCage c = k::caged(start_scene);
@@ -448,7 +458,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
       } else {
         sr.verdict = Verdict::Refuted;
         std::optional<Witness> w;
-        if (first_caged) w = refute_first(pr, m, pose, theta0, s_fail, start_scene);
+        if (first_caged) w = refute_first(pr, m, pose, theta0, s_fail, start_scene, options.escape_paths);
         sr.witness = w ? *w : unproven("neither a cage nor an escape could be proven past this s", s_fail);
       }
     }
@@ -466,4 +476,62 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
   }
 }
 
+ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy) {
+  if (disc < 0 || disc > 2) throw io::InputError("--disc", "disc index " + std::to_string(disc) + " out of range 0..2");
+  const exact::Frame f = exact::make_frame(scene, false);
+  const std::array<QPoint, 3> q = exact::disc_centres(scene);
+  const Q vx = exact::rational(dx.text), vy = exact::rational(dy.text);
+  if (vx == Q(0) && vy == Q(0)) throw io::InputError("--dir", "direction must be a finite non-zero vector");
+  const k::Scene ks = io::to_kernel(scene);
+  const double norm = std::hypot(vx.doubleValue(), vy.doubleValue());
+  const k::CompleteMaxIcs fp = k::max_ics_complete(ks, disc, k::Vec2(vx.doubleValue(), vy.doubleValue()) / norm);
+  if (fp.status != k::MaxIcsStatus::Ok) throw io::InputError("discs", fp.message);
+  if (fp.event.kind != k::CompleteMotionEvent::Kind::Opening && fp.event.kind != k::CompleteMotionEvent::Kind::Merge)
+    throw io::InputError("--dir", std::string("the complete MaxICS along this direction ends by \"") +
+                                      k::to_string(fp.event.kind) + "\": only openings are bracketed so far");
+  const exact::Pose3 pose = exact::pose_of(scene.object_pose);
+  const double theta0 = scene.object_pose[2].value;
+  Prover pr(scene, f);
+  const double t_guess = fp.max_ics / norm;  // travel in units of |(dx, dy)|
+  for (double delta : {1e-9, 1e-7, 1e-5, 1e-3}) {
+    Motion lo, hi;
+    lo.q = hi.q = q;
+    lo.k = hi.k = disc;
+    const Q t_lo(t_guess * (1 - delta)), t_hi(t_guess * (1 + delta));
+    lo.to = {q[disc][0] + t_lo * vx, q[disc][1] + t_lo * vy};
+    hi.to = {q[disc][0] + t_hi * vx, q[disc][1] + t_hi * vy};
+    std::optional<Slab> slab = prove_start(pr, q, pose, theta0);
+    if (!slab) throw io::InputError("discs", "the start could not be proven caged under the complete criterion");
+    Slab s_hi = *slab;
+    double s_fail = 0;
+    if (!prove_step(pr, lo, *slab, &s_fail)) continue;
+    if (prove_step(pr, hi, s_hi, &s_fail)) continue;
+    const std::optional<Witness> w = refute_first(pr, hi, pose, theta0, s_fail, pr.scene_at(hi, 0), false);
+    if (!w) continue;
+    ExactMaxIcs r;
+    // The bracket in length: t_lo |v| from below, s* t_hi |v| from above (MPFI, outward).
+    Mpfi::precision() = 128;
+    const Mpfi len = Mpfi::sqrt(Mpfi(vx * vx + vy * vy));
+    const double lo_d = (Mpfi(t_lo) * len).lower(), hi_d = (Mpfi(Q(w->s) * t_hi) * len).upper();
+    Mpfi::precision() = 64;
+    r.lo = exact::decimal_down(rational_of_double(lo_d), 17);
+    r.hi = exact::decimal_up(rational_of_double(hi_d), 17);
+    const int digits = std::max(1, static_cast<int>(std::floor(-std::log10((hi_d - lo_d) / hi_d))));
+    r.value = exact::rounded_decimal(rational_of_double(0.5 * (lo_d + hi_d)), digits);
+    r.value_double = fp.max_ics;
+    r.event = "opening";
+    r.i = w->i, r.j = w->j;
+    r.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
+    return r;
+  }
+  throw io::InputError("--dir", "the complete MaxICS could not be bracketed (no certificate found near the floating-point value " +
+                                    std::to_string(fp.max_ics) + ")");
+}
+
 }  // namespace ics::certify::complete
+
+namespace ics::certify {
+ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy) {
+  return complete::complete_max_ics(scene, k, dx, dy);
+}
+}  // namespace ics::certify

@@ -12,4 +12,10 @@ namespace ics::certify::complete {
 void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<exact::QPoint, 3> q, size_t first,
                          Report& rep, const CertifyOptions& options);
 
+/// The complete MaxICS of disc `disc` along (dx, dy), bracketed rigorously: caged for every travel
+/// up to `lo` (a certified one-step plan), escaping at a travel below `hi` (a proven escape); the
+/// event is the opening pair. Throws io::InputError when the start is not caged or no bracket
+/// is found.
+ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy);
+
 }  // namespace ics::certify::complete

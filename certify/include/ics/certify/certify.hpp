@@ -99,6 +99,9 @@ struct CertifyOptions {
   std::function<void(size_t, size_t)> progress;
   /// The criterion to check; unset: the one the plan names, else the paper's (Ics).
   std::optional<kernel::Criterion> criterion;
+  /// Complete criterion: attach a floating-point escape path to each proven escape (a search
+  /// through the thin gap just past the break: up to seconds).
+  bool escape_paths = true;
 };
 
 /// Certifies a plan as written: each caged step goes through the interval filter first and to
@@ -124,6 +127,12 @@ struct ExactMaxIcs {
 /// exact_only: skip the filtered route (the reference it is tested against).
 ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy, int digits,
                           bool exact_only = false);
+
+/// The complete criterion's MaxICS of disc k along (dx, dy), bracketed rigorously: a certified
+/// one-step plan of travel `lo` and a proven escape below travel `hi` (box certificates, see
+/// certify_plan); `value` has the digits the bracket supports (about 9), `event` is "opening"
+/// with the pair. Throws io::InputError when the start is not complete-caged or no bracket is found.
+ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy);
 
 /// One exactly decided degeneracy of an input: what it is, where, and what it means.
 struct Degeneracy {
