@@ -23,7 +23,8 @@ ics_test(test_io io/test_number.cpp io/test_scene_io.cpp io/test_hostile.cpp)
 ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp planner/test_approach.cpp planner/test_frame.cpp
   planner/test_plan_check.cpp)
 target_link_libraries(test_planner PRIVATE ics::planner)
-ics_test(test_certify certify/test_certify.cpp certify/test_soundness.cpp certify/test_plan_family.cpp)
+ics_test(test_certify certify/test_certify.cpp certify/test_soundness.cpp certify/test_plan_family.cpp
+  certify/test_complete_certify.cpp)
 target_link_libraries(test_certify PRIVATE ics::planner ics::certify)
 # The filter's internals (certify/src): CGAL's flags (-frounding-math) and headers, as in ics::certify.
 ics_test(test_certify_filter certify/test_bernstein.cpp)

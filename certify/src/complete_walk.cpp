@@ -3,8 +3,9 @@
 //
 // A step is certified by a chain of pieces of s, each with two orientations a < b such that
 // (J) at a and at b the three C-obstacles share a point for every s of the piece, (M) every pair
-// meets on [a, b] x piece, and (T) where the slab changes, the jam holds on the arcs between the
-// old and the new ends. Then the object's component stays between a and b (it cannot pass an
+// meets on [a, b] x piece, and (T) where the slab changes and an end moves inwards, the jam holds
+// on the arc between the old end and the new (an end moving outwards keeps the old slab inside the
+// new one). Then the object's component stays between a and b (it cannot pass an
 // orientation where the slice has no bounded part) and is bounded there: caged at every instant,
 // whatever pushes the object around inside its component. The start adds (S): the object's
 // vertex mean is enclosed by the triangle of the pairs' intersection points at its pose and its
@@ -282,9 +283,11 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
       // A new slab where the proof stopped; the jam must hold between the old ends and the new.
       const std::optional<Slab> g = pr.guess(pr.scene_at(m, s), slab.mid);
       if (g) {
-        const double a0 = std::min(slab.a, g->a), a1 = std::max(slab.a, g->a);
-        const double b0 = std::min(slab.b, g->b), b1 = std::max(slab.b, g->b);
-        if (pr.jam_arc(m, a0, a1, s) && pr.jam_arc(m, b0, b1, s)) {
+        // An end that moves outwards keeps the old slab inside the new one (a merge across a band
+        // that vanished, say): nothing to show. An end that moves inwards needs the jam between.
+        const bool a_ok = g->a <= slab.a || pr.jam_arc(m, slab.a, g->a, s);
+        const bool b_ok = a_ok && (g->b >= slab.b || pr.jam_arc(m, g->b, slab.b, s));
+        if (a_ok && b_ok) {
           slab = *g;
           fresh = true;
           continue;

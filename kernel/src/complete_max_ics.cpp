@@ -176,6 +176,20 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
         const auto h = holes_in(next, E.lo, E.hi, 0.01 * D, &out.evaluations);
         holes.insert(holes.end(), h.begin(), h.end());
       }
+      // A hole of the extension that meets no reachable interval lies past a jam band the
+      // extension crossed (its depth is less than D): reachable only if the band opens, which
+      // smaller steps decide. Accepting it here would make it reachable for good, and report its
+      // opening as the cage's (the certifier found one: a band 0.03 deep taken for a merge).
+      bool crossed = false;
+      for (const Interval& h : holes) {
+        bool meets = false;
+        for (const Interval& I : reach) meets = meets || (h.lo <= I.hi && h.hi >= I.lo);
+        crossed = crossed || !meets;
+      }
+      if (crossed && D > tol_travel) {
+        step = 0.5 * D;
+        continue;
+      }
       if (holes.empty()) {
         ok = false;
         vanished = true;

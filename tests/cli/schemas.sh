@@ -20,7 +20,17 @@ for p in "$root/data/isosceles-symmetric-plan.json" "$root/tests/cli/cases/plan-
   "$ics" certify "$p" --json > "$tmp/report-$b.json"
   "$ics" certify "$p" --json --fp --strict-poses > "$tmp/report-fp-$b.json"
   "$ics" certify "$p" --json --exact-only > "$tmp/report-exact-$b.json"
+  "$ics" certify "$p" --json --criterion complete > "$tmp/report-complete-$b.json" || true
 done
+# A move past the unit triangle's complete MaxICS (0.396143): an escape with its path.
+cat > "$tmp/past.json" <<'JSON'
+{"format": "ics-plan/1", "scene": {"polygon": [[0, 0], [1, 0], ["1/2", "0.8660254037844386"]], "disc_radius": 0,
+ "object_pose": [0, 0, 0], "discs": [["1/2", 0], ["3/4", "0.4330127018922193"], ["1/4", "0.4330127018922193"]],
+ "contact_edges": [0, 1, 2]},
+ "steps": [{"disc": 0, "to": ["1/2", "-0.5"]}]}
+JSON
+"$ics" certify "$tmp/past.json" --json --criterion complete > "$tmp/report-complete-escape.json" || true
+"$ics" maxics "$root/data/paper-triangle.json" --disc 0 --dir 0,-1 --criterion complete --exact --json > "$tmp/out-maxics-complete-exact.json"
 # The other JSON the tool prints: maxics (three ways), caged, escape, batch records, errors.
 "$ics" maxics "$root/data/pentagon-loose.json" --disc 0 --dir 1,-2 --json > "$tmp/out-maxics-fp.json"
 "$ics" maxics "$root/data/rational-triangle.json" --disc 0 --dir 0,-1 --exact --json > "$tmp/out-maxics-exact.json"
@@ -35,6 +45,7 @@ JSON
 "$ics" escape "$tmp/loose.json" --json > "$tmp/out-escape-found.json"
 "$ics" escape "$root/data/pentagon-loose.json" --json > "$tmp/out-escape-caged.json"
 "$ics" certify "$root/tests/cli/cases/plan-certified.json" "$root/tests/cli/cases/plan-refuted.json" /nonexistent.json -j 2 > "$tmp/out-batch.jsonl" 2> /dev/null
+"$ics" certify "$root/tests/cli/cases/plan-certified.json" "$tmp/past.json" --criterion complete >> "$tmp/out-batch.jsonl" 2> /dev/null
 "$ics" maxics /nonexistent.json --disc 0 --dir 1,0 --json > "$tmp/out-error.json" 2> /dev/null
 "$ics" explain "$root/data/paper-triangle.json" --json > "$tmp/out-explain-scene.json"
 "$ics" explain "$root/data/isosceles-symmetric-plan.json" --json > "$tmp/out-explain-plan.json"
@@ -81,6 +92,7 @@ for f in sorted(glob.glob(os.path.join(tmp, "plan-*.json"))):
 for f in sorted(glob.glob(os.path.join(tmp, "report-*.json"))):
     expect(report, f, True)
 for name, schema in [("maxics-fp", "maxics"), ("maxics-exact", "maxics"), ("maxics-complete", "maxics"),
+                     ("maxics-complete-exact", "maxics"),
                      ("caged-yes", "complete-cage"), ("caged-no", "complete-cage"), ("escape-found", "escape"),
                      ("escape-caged", "escape"), ("error", "error"), ("explain-scene", "explain"),
                      ("explain-plan", "explain"), ("grasp", "grasp"), ("plan-summary", "plan-summary"),
