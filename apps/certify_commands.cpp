@@ -103,6 +103,7 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
            {"first_failure", rep.first_failure ? json(*rep.first_failure) : json(nullptr)},
            {"start", ce::to_string(rep.start)}};
     if (rep.start_witness) j["start_witness"] = witness_json(*rep.start_witness);
+    if (!rep.note.empty()) j["note"] = rep.note;
     j["pose_warnings"] = json::array();
     for (int k : rep.pose_warnings)
       j["pose_warnings"].push_back({{"step", k}, {"outside_by_at_most", *rep.steps[k].pose_outside_bound},
@@ -151,7 +152,8 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
   if (fp) std::printf("floating point disagrees with exact on %d step(s)\n", fp_differs);
   if (rep.start_witness && rep.start == ce::Verdict::Refuted && rep.criterion == k::Criterion::Complete)
     std::printf("  start: %s: %s\n", rep.start_witness->kind.c_str(), rep.start_witness->note.c_str());
-  if (rep.criterion == k::Criterion::Complete)
+  if (!rep.note.empty()) std::printf("%s\n", rep.note.c_str());
+  if (rep.criterion == k::Criterion::Complete && rep.note.empty())
     std::printf("interval filter decided %d caged step(s); MPFI needed on %d\n", rep.filtered_steps, rep.exact_steps);
   else if (rep.exact_only)
     std::printf("exact path on all %d caged step(s) (--exact-only)\n", rep.exact_steps);

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "complete_certificate.hpp"
@@ -309,7 +310,8 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
 std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Pose3& pose, double theta0,
                                     double s_fail, const k::Scene& start_scene, bool with_path) {
   const double eps = 1e-9;
-  for (double frac : {1e-7, 1e-5, 1e-3, 1e-1, 1.0}) {
+  // Well past the break first: a wider gap makes the proof and the escape path easy.
+  for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) {
     const double s_star = std::min(1.0, s_fail + frac * (1 - s_fail) + 1e-12);
     const k::Scene sc = pr.scene_at(m, s_star);
     const k::CompleteCage c = k::hole_interval(sc, theta0);
@@ -369,9 +371,12 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
       if (!pr.over_arc(a, b, [&](double x0, double x1) { return pr.no_triple_on(m, x0, x1, s_star); })) continue;
       Witness wt;
       wt.kind = "escape";
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "no cage could be proven past s = %.9g; the escape is proven at s = %.9g", s_fail, s_star);
+      wt.note = buf;
       if (s_from > 0)
-        wt.note = "the start is immobilizing: the hole at the object's orientation is proven from s = " +
-                  std::to_string(s_from) + " on, where the pairs' triangle encloses the object again";
+        wt.note += std::string("; the start is immobilizing: the hole at the object's orientation is proven from s = ") +
+                   std::to_string(s_from) + " on, where the pairs' triangle encloses the object again";
       wt.s = s_star;
       wt.theta = th;
       wt.i = end.i, wt.j = end.j;

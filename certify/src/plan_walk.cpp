@@ -44,6 +44,26 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
                   : plan.criterion == "complete" ? kernel::Criterion::Complete
                                                  : kernel::Criterion::Ics;
   const bool complete = rep.criterion == kernel::Criterion::Complete;
+  if (complete && !options.exact_only && options.ics_first) {
+    // An ICS region is inescapable: a plan the paper's criterion certifies (exactly) keeps the
+    // object caged under the complete one too. Tried first: it is fast and exact, also where
+    // the complete certificates would need margins below a double's resolution.
+    CertifyOptions ics = options;
+    ics.criterion = kernel::Criterion::Ics;
+    ics.progress = nullptr;
+    try {
+      Report by_ics = certify_plan(plan, ics);
+      if (by_ics.verdict == Verdict::Certified) {  // positive ICS margins: positive complete ones
+        by_ics.criterion = kernel::Criterion::Complete;
+        by_ics.note = "decided by the paper's criterion, exactly: an ICS region is inescapable";
+        if (progress) progress(plan.steps.size(), plan.steps.size());
+        return by_ics;
+      }
+    } catch (const io::InputError&) {
+      // No ICS frame (contact normals that do not span) or no ICS cage at the start: the
+      // complete certificates alone.
+    }
+  }
   const Frame f = make_frame(plan.scene, !complete);
   std::optional<StepFilter> filter;
   if (!options.exact_only && !complete) try {

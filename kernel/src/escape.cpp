@@ -37,13 +37,16 @@ double segment_clearance(const Scene& scene, const Pose& a, const Pose& b, doubl
   // No point of the object moves faster than this per unit of the segment's parameter.
   const double speed = std::hypot(b.x - a.x, b.y - a.y) + rho * std::abs(b.theta - a.theta);
   double l = 0, worst = INFINITY;
-  for (int guard = 0; guard < 10000000; ++guard) {
+  for (int guard = 0; guard < 2000000; ++guard) {
     const double c = pose_clearance(scene, lerp(a, b, l));
     worst = std::min(worst, c);
     if (c < stop_below || c <= 0 || speed == 0 || l >= 1) return worst;
     l = std::min(1.0, l + c / speed);
   }
-  return worst;
+  // Out of steps before the end (a long slide through a gap of ~1e-9): the rest is unchecked.
+  // (Returning the smallest clearance seen here passed a segment through a disc: the certifier's
+  // escape witness on the unit triangle with r = 1/10, caught by the CLI test's sampler.)
+  return -INFINITY;
 }
 
 namespace {

@@ -149,6 +149,7 @@ TEST_CASE("complete certifier: one-step plans just inside and just past the comp
                   << m.max_ics);
     certify::CertifyOptions opt;
     opt.criterion = kernel::Criterion::Complete;
+    opt.ics_first = false;
     const certify::Report in = certify::certify_plan(one_step(spec, k, dir, 0.97 * m.max_ics), opt);
     CHECK(in.criterion == kernel::Criterion::Complete);
     CHECK(in.start == Verdict::Certified);
@@ -210,6 +211,7 @@ TEST_CASE("complete certifier: the paper's plans are complete-caged too", "[cert
     const io::PlanSpec spec = io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
     certify::CertifyOptions opt;
     opt.criterion = kernel::Criterion::Complete;
+    opt.ics_first = false;  // the box certificates on every step, not the paper's certifier
     const certify::Report rep = certify::certify_plan(spec, opt);
     INFO("r = " << r << ", first failure " << (rep.first_failure ? *rep.first_failure : -1));
     CHECK(rep.verdict == Verdict::Certified);
@@ -225,4 +227,38 @@ TEST_CASE("complete certifier: options it does not take are refused", "[certify]
   CHECK_THROWS_AS(certify::certify_plan(one_step(spec, 0, Vec2(0, -1), 0.1), opt), io::InputError);
   io::JsonValue bad = io::parse_json(R"({"format": "ics-plan/1", "criterion": "strict", "scene": {}, "steps": []})");
   CHECK_THROWS_AS(io::parse_plan(bad), io::InputError);
+}
+
+TEST_CASE("complete certifier: one step 1e-20 below and above the exact MaxICS where the criteria agree",
+          "[certify][complete][exact]") {
+  // The unit triangle with midpoint contacts, disc 0 along (0, -1): the complete MaxICS is the
+  // paper's, known exactly (Sturm isolation, 30 digits).
+  const io::SceneSpec spec = midpoint_triangle_spec(false, Frac(1), Frac(0));
+  const certify::ExactMaxIcs ics = certify::exact_max_ics(spec, 0, {"0", 0.0}, {"-1", -1.0}, 40);
+  const io::Point from = (*spec.discs)[0];
+  const io::Point towards{io::Number{"1/2", 0.5}, io::Number{"-1", -1.0}};
+  for (const char* offset : {"-1e-20", "1e-20"}) {
+    INFO("MaxICS " << ics.value << " " << offset);
+    const auto to = certify::point_at_distance(from, towards, ics.value, "1", offset, 60);
+    io::PlanSpec p;
+    p.scene = spec;
+    p.criterion = "complete";
+    io::StepSpec st;
+    st.disc = 0;
+    st.to = {io::Number{to[0], std::stod(to[0])}, io::Number{to[1], std::stod(to[1])}};
+    p.steps.push_back(st);
+    const certify::Report rep = certify::certify_plan(p);
+    CHECK(rep.criterion == kernel::Criterion::Complete);
+    if (offset[0] == '-') {
+      CHECK(rep.verdict == Verdict::Certified);
+      CHECK(rep.note.find("paper's criterion") != std::string::npos);
+    } else {
+      CHECK(rep.verdict == Verdict::Refuted);
+      REQUIRE(rep.steps[0].witness);
+      INFO("witness " << rep.steps[0].witness->kind << ": " << rep.steps[0].witness->note);
+      // Past by 1e-20 the cage is broken, but the escape is below what the certificates resolve
+      // (orientations and travel are proposed in doubles): refuted as not proven caged.
+      CHECK((rep.steps[0].witness->kind == "unproven" || rep.steps[0].witness->kind == "escape"));
+    }
+  }
 }

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The complete criterion from the command line: caged, escape, maxics --criterion, capture-region.
+# The complete criterion from the command line: caged, escape, maxics --criterion, certify --criterion,
+# capture-region.
 set -u
 ics="$1"; data="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -62,8 +63,79 @@ PY'
 # MaxICS with both criteria: the complete one is longer here.
 out=$("$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --json)
 ok '$py -c "import json,sys; j=json.loads(sys.argv[1]); assert j[\"criterion\"]==\"complete\" and j[\"max_ics\"] >= j[\"ics_max_ics\"]" "$out"'
-"$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --exact > /dev/null 2>&1; st=$?
-ok '[ $st -eq 2 ]'
+# --exact: a rigorous bracket; where the two criteria agree (the unit triangle, midpoint
+# contacts) it holds the paper's exact MaxICS. A grasp scene has no rational disc centres: exit 2.
+out=$("$ics" maxics "$data/paper-triangle.json" --disc 0 --dir 0,-1 --criterion complete --exact --json); st=$?
+ex=$("$ics" maxics "$data/paper-triangle.json" --disc 0 --dir 0,-1 --exact --json)
+ok '[ $st -eq 0 ] && $py -c "
+import json,sys; from fractions import Fraction as F
+c=json.loads(sys.argv[1]); e=json.loads(sys.argv[2])
+assert c[\"criterion\"]==\"complete\" and c[\"event\"][\"kind\"]==\"opening\"
+lo,hi=map(F,c[\"interval\"]); v=F(e[\"max_ics\"])
+assert lo<=v<=hi and (hi-lo)/hi<1e-6, (lo,v,hi)" "$out" "$ex"'
+"$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --exact > /dev/null 2> "$tmp/err.txt"; st=$?
+ok '[ $st -eq 2 ] && grep -q "discs" "$tmp/err.txt"'
+
+# ics certify --criterion complete: a move inside the complete MaxICS but past the paper's one
+# (the unit triangle, r = 1/10, disc 1 along (0, 1): ICS 0.37564, complete 0.42848).
+cat > "$tmp/r10.json" <<'JSON'
+{"format": "ics-plan/1", "scene": {"polygon": [[0, 0], [1, 0], [0.5, 0.8660254037844386]], "disc_radius": 0.1,
+ "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
+ "discs": [[0.5, -0.1], [0.83660254037844388, 0.48301270189221932], [0.16339745962155614, 0.48301270189221932]]},
+ "steps": [{"disc": 1, "to": [0.83660254037844388, 0.88301270189221932]}]}
+JSON
+"$ics" certify "$tmp/r10.json" --criterion complete --json > "$tmp/r10-report.json"; st=$?
+ok '[ $st -eq 0 ] && grep -q "\"criterion\": \"complete\"" "$tmp/r10-report.json"'
+# The plan may name its criterion; --criterion overrides it.
+sed 's/"format": "ics-plan\/1",/"format": "ics-plan\/1", "criterion": "complete",/' "$tmp/r10.json" > "$tmp/r10-named.json"
+"$ics" certify "$tmp/r10-named.json" > "$tmp/named.txt"; st=$?
+ok '[ $st -eq 0 ] && grep -q "certified (complete criterion)" "$tmp/named.txt"'
+"$ics" certify "$tmp/r10-named.json" --criterion ics > /dev/null 2>&1; st=$?
+ok '[ $st -ne 0 ]'
+# Past the complete MaxICS: refuted (exit 1) with a proven escape and its path, which an
+# independent sampler checks against the discs where the escape was proven.
+cat > "$tmp/past.json" <<'JSON'
+{"format": "ics-plan/1", "scene": {"polygon": [[0, 0], [1, 0], [0.5, 0.8660254037844386]], "disc_radius": 0.1,
+ "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
+ "discs": [[0.5, -0.1], [0.83660254037844388, 0.48301270189221932], [0.16339745962155614, 0.48301270189221932]]},
+ "steps": [{"disc": 1, "to": [0.83660254037844388, 0.98301270189221932]}]}
+JSON
+"$ics" certify "$tmp/past.json" --criterion complete --json > "$tmp/past-report.json"; st=$?
+ok '[ $st -eq 1 ]'
+ok '$py - "$tmp/past-report.json" "$tmp/past.json" <<'"'"'PY'"'"'
+import json, math, sys
+rep = json.load(open(sys.argv[1])); plan = json.load(open(sys.argv[2])); s = plan["scene"]
+w = rep["steps"][0]["witness"]
+assert rep["verdict"] == "refuted" and w["kind"] == "escape", w
+P = [tuple(map(float, v)) for v in s["polygon"]]; r = float(s["disc_radius"])
+Q = [tuple(map(float, q)) for q in s["discs"]]; Q[plan["steps"][0]["disc"]] = tuple(w["disc_position"])
+path = w["path"]
+def placed(p):
+    c, sn = math.cos(p[2]), math.sin(p[2])
+    return [(c * x - sn * y + p[0], sn * x + c * y + p[1]) for x, y in P]
+def dist(W, q):
+    best, inside = 1e300, True
+    for i in range(len(W)):
+        a, b = W[i], W[(i + 1) % len(W)]
+        ex, ey = b[0] - a[0], b[1] - a[1]
+        if ex * (q[1] - a[1]) - ey * (q[0] - a[0]) < 0: inside = False
+        t = max(0, min(1, ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (ex * ex + ey * ey)))
+        best = min(best, math.hypot(a[0] + t * ex - q[0], a[1] + t * ey - q[1]))
+    return -best if inside else best
+worst = 1e300
+for a, b in zip(path[1:], path[2:]):  # the first segment leaves the contacts
+    for k in range(0, 2001):
+        p = [a[i] + k / 2000 * (b[i] - a[i]) for i in range(3)]
+        worst = min(worst, min(dist(placed(p), q) - r for q in Q))
+cen = lambda p: [sum(v[i] for v in placed(p)) / len(P) for i in range(2)]
+d = max(math.dist(u, v) for u in P for v in P)
+assert worst > -1e-9, worst
+assert math.dist(cen(path[0]), cen(path[-1])) >= 2.9 * d
+PY'
+# Options the complete criterion does not take: exit 2.
+"$ics" certify "$tmp/r10.json" --criterion complete --exact-only > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
+"$ics" certify "$tmp/r10.json" --criterion complete --fp > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
+"$ics" certify "$tmp/r10.json" --criterion strict > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
 "$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion nonsense > /dev/null 2>&1; st=$?
 ok '[ $st -eq 2 ]'
 

@@ -102,6 +102,9 @@ struct CertifyOptions {
   /// Complete criterion: attach a floating-point escape path to each proven escape (a search
   /// through the thin gap just past the break: up to seconds).
   bool escape_paths = true;
+  /// Complete criterion: try the paper's exact certifier first (an ICS cage is a complete cage);
+  /// off: the complete criterion's box certificates decide every step (for testing them).
+  bool ics_first = true;
 };
 
 /// Certifies a plan as written: each caged step goes through the interval filter first and to

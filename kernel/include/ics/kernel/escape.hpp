@@ -40,6 +40,8 @@ struct EscapePath {
 /// The smallest clearance (distance minus r, negative when a disc overlaps) of the object moving
 /// linearly from pose a to pose b: stepping by the clearance over the largest speed of a point
 /// of the object, so a collision between steps is not missed; stops early below `stop_below`.
+/// -infinity when the segment could not be checked to its end (two million steps: a long slide
+/// at a clearance near zero).
 double segment_clearance(const Scene& scene, const Pose& a, const Pose& b, double stop_below = -INFINITY);
 
 /// An escape path: through the hole to an opening end of the object's orientation interval,
