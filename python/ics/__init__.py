@@ -57,7 +57,8 @@ class Scene:
     def max_ics(self, disc, direction, exact=False, digits=30, criterion="ics"):
         """MaxICS of `disc` along `direction`: a dict with `value` (a float; exact: the correctly
         rounded decimal string, with `interval` = (Fraction lo, Fraction hi) around the exact value),
-        and the `event` that ends the cage. criterion="complete": can the object get away at all."""
+        and the `event` that ends the cage. criterion="complete": can the object get away at all
+        (exact: a rigorous bracket, a certified move below and a proven escape above, ~1e-9 wide)."""
         r = self._core.max_ics(disc, tuple(float(x) for x in direction), exact, digits, criterion)
         if exact:
             r["interval"] = (_Fraction(r.pop("lo")), _Fraction(r.pop("hi")))
@@ -108,8 +109,10 @@ class Plan:
     def to_dict(self):
         return _json.loads(self._core.to_json())
 
-    def certify(self, exact_only=False):
-        return Report(self._core.certify(exact_only))
+    def certify(self, exact_only=False, criterion=None):
+        """Exact verdict of the plan as written. criterion: "ics" (the paper's), "complete" (can the
+        object get away at all), None: the one the plan names, else "ics"."""
+        return Report(self._core.certify(exact_only, criterion or ""))
 
     def save(self, path, force=False):
         """Writes the plan file; an existing file is replaced only with force=True."""
@@ -139,9 +142,9 @@ def explain(source):
     return _ics.explain_text(_text_of(source, "input"))
 
 
-def certify_files(paths, threads=1, exact_only=False):
+def certify_files(paths, threads=1, exact_only=False, criterion=None):
     """Certifies plan files on `threads` threads; one record per file, in input order."""
-    return _ics.certify_files([_os.fspath(p) for p in paths], threads, exact_only)
+    return _ics.certify_files([_os.fspath(p) for p in paths], threads, exact_only, criterion or "")
 
 
 def _as_scene(scene):

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "ics/certify/batch.hpp"
@@ -80,7 +81,6 @@ py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, b
   const k::Vec2 dir = direction(dir_in);
   if (criterion != "ics" && criterion != "complete") throw io::InputError("criterion", "must be 'ics' or 'complete'");
   if (exact) {
-    if (criterion == "complete") throw io::InputError("criterion", "the exact complete MaxICS is not built yet");
     if (digits < 1 || digits > 1000) throw io::InputError("digits", "must be 1 to 1000");
     // The direction's shortest decimal text, read exactly as `ics maxics --exact --dir` reads it.
     auto text = [](double v) {
@@ -92,9 +92,14 @@ py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, b
     ce::ExactMaxIcs r;
     {
       py::gil_scoped_release release;
-      r = ce::exact_max_ics(s.spec, disc, io::parse_number(text(dir.x()), "direction"),
-                            io::parse_number(text(dir.y()), "direction"), digits);
+      const io::Number dx = io::parse_number(text(dir.x()), "direction"), dy = io::parse_number(text(dir.y()), "direction");
+      r = criterion == "complete" ? ce::exact_complete_max_ics(s.spec, disc, dx, dy)
+                                  : ce::exact_max_ics(s.spec, disc, dx, dy, digits);
     }
+    if (criterion == "complete")
+      return py::dict("value"_a = r.value, "lo"_a = r.lo, "hi"_a = r.hi,
+                      "event"_a = py::dict("kind"_a = r.event, "pair"_a = py::make_tuple(r.i, r.j)),
+                      "criterion"_a = "complete", "arithmetic"_a = "exact", "decided_by"_a = ce::to_string(r.decided_by));
     py::dict event("kind"_a = r.event == "immobilized" ? "immobilized" : "crossing",
                    "source"_a = k::canonical_source(r.event));
     if (r.i >= 0) event["pair"] = py::make_tuple(r.i, r.j), event["edge"] = r.edge, event["vertex"] = r.vertex;
@@ -225,12 +230,22 @@ py::dict witness_dict(const ce::Witness& w) {
   if (w.enter) d["enters_at_s"] = *w.enter;
   if (w.leave) d["leaves_at_s"] = *w.leave;
   if (!w.depth.empty()) d["depth_at_least"] = w.depth;
+  if (!w.note.empty()) d["note"] = w.note;
+  if (!w.path.empty()) d["path"] = w.path;
   return d;
 }
 
-py::dict certify(const PyPlan& p, bool exact_only) {
+/// "" (the plan's own, else the paper's), "ics" or "complete".
+std::optional<k::Criterion> criterion_of(const std::string& c) {
+  if (c.empty()) return std::nullopt;
+  if (c != "ics" && c != "complete") throw io::InputError("criterion", "must be 'ics' or 'complete'");
+  return c == "complete" ? k::Criterion::Complete : k::Criterion::Ics;
+}
+
+py::dict certify(const PyPlan& p, bool exact_only, const std::string& criterion) {
   ce::CertifyOptions opts;
   opts.exact_only = exact_only;
+  opts.criterion = criterion_of(criterion);
   ce::Report rep;
   {
     py::gil_scoped_release release;
@@ -243,7 +258,8 @@ py::dict certify(const PyPlan& p, bool exact_only) {
     d["witness"] = s.witness ? py::object(witness_dict(*s.witness)) : py::none();
     steps.append(d);
   }
-  py::dict out("verdict"_a = ce::to_string(rep.verdict), "start"_a = ce::to_string(rep.start), "steps"_a = steps,
+  py::dict out("verdict"_a = ce::to_string(rep.verdict), "criterion"_a = k::to_string(rep.criterion),
+               "start"_a = ce::to_string(rep.start), "steps"_a = steps,
                "filtered_steps"_a = rep.filtered_steps, "exact_steps"_a = rep.exact_steps,
                "pose_warnings"_a = rep.pose_warnings);
   out["first_failure"] = rep.first_failure ? py::object(py::int_(*rep.first_failure)) : py::none();
@@ -266,10 +282,11 @@ py::list explain_text(const std::string& text) {
   return out;
 }
 
-py::list certify_files(const std::vector<std::string>& paths, int threads, bool exact_only) {
+py::list certify_files(const std::vector<std::string>& paths, int threads, bool exact_only, const std::string& criterion) {
   if (threads < 1) throw io::InputError("threads", "must be at least 1");
   ce::CertifyOptions opts;
   opts.exact_only = exact_only;
+  opts.criterion = criterion_of(criterion);
   std::vector<ce::BatchRecord> recs;
   {
     py::gil_scoped_release release;
@@ -277,7 +294,7 @@ py::list certify_files(const std::vector<std::string>& paths, int threads, bool 
   }
   py::list out;
   for (const auto& r : recs) {
-    py::dict d("file"_a = r.file, "verdict"_a = r.verdict, "steps"_a = r.steps, "seconds"_a = r.seconds,
+    py::dict d("file"_a = r.file, "verdict"_a = r.verdict, "criterion"_a = r.criterion, "steps"_a = r.steps, "seconds"_a = r.seconds,
                "exit_status"_a = r.exit_status);
     d["first_failure"] = r.first_failure ? py::object(py::int_(*r.first_failure)) : py::none();
     if (!r.error.empty()) d["error"] = r.error;
@@ -315,8 +332,8 @@ PYBIND11_MODULE(_ics, m) {
       .def("to_json", [](const PyPlan& p) { return io::plan_to_json(p.spec) + "\n"; })
       .def_property_readonly("summary", [](const PyPlan& p) { return p.summary; })
       .def_property_readonly("steps", [](const PyPlan& p) { return p.spec.steps.size(); })
-      .def("certify", &certify, "exact_only"_a = false);
+      .def("certify", &certify, "exact_only"_a = false, "criterion"_a = "");
   m.def("explain_text", &explain_text, "text"_a);
-  m.def("certify_files", &certify_files, "paths"_a, "threads"_a = 1, "exact_only"_a = false);
+  m.def("certify_files", &certify_files, "paths"_a, "threads"_a = 1, "exact_only"_a = false, "criterion"_a = "");
   m.attr("version") = ICS_VERSION;
 }

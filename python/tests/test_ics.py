@@ -61,6 +61,26 @@ def test_max_ics_complete_criterion_is_not_stricter():
     assert c["value"] == t["max_ics"]
 
 
+def test_complete_criterion_exactly_certify_and_bracket():
+    # The unit triangle with midpoint contacts: the two criteria agree, the complete bracket holds
+    # the paper's exact MaxICS (an independent computation: Sturm isolation).
+    tri = ics.Scene.load(os.path.join(DATA, "paper-triangle.json"))
+    ex = tri.max_ics(0, (0, -1), exact=True)
+    br = tri.max_ics(0, (0, -1), exact=True, criterion="complete")
+    assert br["criterion"] == "complete" and br["event"]["kind"] == "opening"
+    lo, hi = br["interval"]
+    assert lo <= ex["interval"][0] and ex["interval"][1] <= hi and (hi - lo) / hi < 1e-6
+    # A move past it: refuted with a proven escape, under the complete criterion only when asked.
+    spec = json.load(open(os.path.join(DATA, "paper-triangle.json")))
+    plan = ics.Plan.load({"format": "ics-plan/1", "scene": spec, "steps": [{"disc": 0, "to": ["1/2", "-0.5"]}]})
+    rep = plan.certify(criterion="complete")
+    assert rep["criterion"] == "complete" and rep.verdict == "refuted"
+    assert rep.steps[0]["witness"]["kind"] == "escape"
+    assert plan.certify()["criterion"] == "ics"
+    with pytest.raises(ics.InputError):
+        plan.certify(criterion="strict")
+
+
 def test_curves_are_numpy_arrays_and_the_minimum_of_the_contact_curve_is_zero():
     s = ics.Scene.load(os.path.join(DATA, "paper-triangle.json"))
     c = s.curves(0, (0, -1), samples=3600)
