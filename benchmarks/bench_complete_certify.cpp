@@ -1,0 +1,82 @@
+// The complete criterion's certifier: box certificates against the paper's exact certifier on the
+// same plans, the rigorous bracket of the complete MaxICS against the exact ICS MaxICS.
+#include <benchmark/benchmark.h>
+
+#include "ics/certify/certify.hpp"
+#include "ics/io/plan_io.hpp"
+#include "ics/planner/manipulation.hpp"
+#include "reference_scenes.hpp"
+
+using namespace ics;
+
+namespace {
+/// The paper's demo plan (r = 0), as a plan file reads it.
+const io::PlanSpec& demo_plan() {
+  static const io::PlanSpec p = [] {
+    const planner::PlanResult pr = planner::plan_manipulation(planner::paper_demo_scene(0), planner::paper_demo_goal(), {});
+    return io::parse_plan(io::parse_json(io::plan_to_json(planner::to_plan_spec(pr.plan))));
+  }();
+  return p;
+}
+/// The unit triangle, midpoint contacts, r = 1/10, disc 1 along (0, 1) by `t` (COMPLETE.md: ICS
+/// 0.37564, complete 0.42848).
+io::PlanSpec triangle_step(double t) {
+  io::PlanSpec p;
+  p.scene = io::from_kernel(oracle::midpoint_triangle(0.1));
+  io::StepSpec st;
+  st.disc = 1;
+  const double x = (*p.scene.discs)[1][0].value, y = (*p.scene.discs)[1][1].value + t;
+  char bx[40], by[40];
+  std::snprintf(bx, sizeof bx, "%.17g", x);
+  std::snprintf(by, sizeof by, "%.17g", y);
+  st.to = {io::Number{bx, x}, io::Number{by, y}};
+  p.steps.push_back(st);
+  return p;
+}
+certify::CertifyOptions boxes_only() {
+  certify::CertifyOptions o;
+  o.criterion = kernel::Criterion::Complete;
+  o.ics_first = false;
+  o.escape_paths = false;
+  return o;
+}
+}  // namespace
+
+static void BM_CertifyIcsDemoPlan(benchmark::State& state) {
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(demo_plan()).verdict);
+  state.counters["steps"] = static_cast<double>(demo_plan().steps.size());
+}
+BENCHMARK(BM_CertifyIcsDemoPlan)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifyCompleteBoxesDemoPlan(benchmark::State& state) {
+  const certify::CertifyOptions o = boxes_only();
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(demo_plan(), o).verdict);
+  state.counters["steps"] = static_cast<double>(demo_plan().steps.size());
+}
+BENCHMARK(BM_CertifyCompleteBoxesDemoPlan)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifyCompleteBoxesPastIcs(benchmark::State& state) {
+  const io::PlanSpec p = triangle_step(0.40);  // past the paper's MaxICS, inside the complete one
+  const certify::CertifyOptions o = boxes_only();
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p, o).verdict);
+}
+BENCHMARK(BM_CertifyCompleteBoxesPastIcs)->Unit(benchmark::kMillisecond);
+
+static void BM_CertifyCompleteRefuteEscape(benchmark::State& state) {
+  const io::PlanSpec p = triangle_step(0.50);  // past the complete MaxICS: a proven escape
+  const certify::CertifyOptions o = boxes_only();
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(p, o).verdict);
+}
+BENCHMARK(BM_CertifyCompleteRefuteEscape)->Unit(benchmark::kMillisecond);
+
+static void BM_ExactIcsMaxIcsTriangle(benchmark::State& state) {
+  const io::SceneSpec s = io::from_kernel(oracle::midpoint_triangle(0.1));
+  for (auto _ : state) benchmark::DoNotOptimize(certify::exact_max_ics(s, 1, {"0", 0.0}, {"1", 1.0}, 30).value);
+}
+BENCHMARK(BM_ExactIcsMaxIcsTriangle)->Unit(benchmark::kMillisecond);
+
+static void BM_ExactCompleteMaxIcsTriangle(benchmark::State& state) {
+  const io::SceneSpec s = io::from_kernel(oracle::midpoint_triangle(0.1));
+  for (auto _ : state) benchmark::DoNotOptimize(certify::exact_complete_max_ics(s, 1, {"0", 0.0}, {"1", 1.0}).value);
+}
+BENCHMARK(BM_ExactCompleteMaxIcsTriangle)->Unit(benchmark::kMillisecond);
