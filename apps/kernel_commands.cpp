@@ -166,14 +166,18 @@ k::MaxIcsResult checked_max_ics(const k::Scene& s, int disc, const k::Vec2& dir,
   throw UsageError(r.message);
 }
 
-int run_exact_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, int digits,
-                     bool exact_only) {
-  const io::SceneSpec spec = io::load_scene(path);
+/// --dir DX,DY as exact number text.
+std::pair<io::Number, io::Number> exact_direction(const std::string& dir_text) {
   const size_t comma = dir_text.find(',');
   if (comma == std::string::npos || dir_text.find(',', comma + 1) != std::string::npos)
     throw UsageError("--dir: expected DX,DY, got \"" + dir_text + "\"");
-  const io::Number dx = io::parse_number(dir_text.substr(0, comma), "--dir");
-  const io::Number dy = io::parse_number(dir_text.substr(comma + 1), "--dir");
+  return {io::parse_number(dir_text.substr(0, comma), "--dir"), io::parse_number(dir_text.substr(comma + 1), "--dir")};
+}
+
+int run_exact_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, int digits,
+                     bool exact_only) {
+  const io::SceneSpec spec = io::load_scene(path);
+  const auto [dx, dy] = exact_direction(dir_text);
   const certify::ExactMaxIcs r = certify::exact_max_ics(spec, disc, dx, dy, digits, exact_only);
   const bool immobilized = r.event == "immobilized";
   const std::string words = k::describe_event(immobilized, r.i, r.j, r.edge, r.vertex, r.event);
@@ -199,11 +203,7 @@ int run_exact_maxics(const std::string& path, int disc, const std::string& dir_t
 /// The complete criterion's MaxICS bracketed rigorously (a certified plan below, a proven escape above).
 int run_exact_complete_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json) {
   const io::SceneSpec spec = io::load_scene(path);
-  const size_t comma = dir_text.find(',');
-  if (comma == std::string::npos || dir_text.find(',', comma + 1) != std::string::npos)
-    throw UsageError("--dir: expected DX,DY, got \"" + dir_text + "\"");
-  const io::Number dx = io::parse_number(dir_text.substr(0, comma), "--dir");
-  const io::Number dy = io::parse_number(dir_text.substr(comma + 1), "--dir");
+  const auto [dx, dy] = exact_direction(dir_text);
   const certify::ExactMaxIcs r = certify::exact_complete_max_ics(spec, disc, dx, dy);
   const std::string words = "the object passes between discs " + std::to_string(r.i) + " and " + std::to_string(r.j);
   if (as_json) {

@@ -49,6 +49,17 @@ std::vector<double> arc_points(double a, double b) {
   return p;
 }
 
+/// The outward direction at x of the convex polygon's nearest feature: the edge's normal, or from
+/// the vertex to x (floating point: a proposal for a certificate).
+DPoint outward(const std::vector<k::Vec2>& poly, const k::Vec2& x) {
+  bool vertex = false;
+  int index = 0;
+  k::signed_distance_feature(poly, x, &vertex, &index);
+  if (vertex) return {x.x() - poly[index].x(), x.y() - poly[index].y()};
+  const k::Vec2 e = poly[(index + 1) % poly.size()] - poly[index];
+  return {e.y(), -e.x()};
+}
+
 struct Slab {
   double a = 0, b = 0;  ///< orientations of the two jammed ends (a < b)
   double mid = 0;       ///< the middle of the hole interval they were chosen around
@@ -132,21 +143,7 @@ class Prover {
     k::OffsetFit fit;
     sl.jam_margin(theta, &fit);
     std::array<DPoint, 3> n;
-    const auto& poly = sl.polygon();
-    for (int i = 0; i < 3; ++i) {
-      const k::Vec2 x = k::rotate(-theta, sl.discs()[i]) - fit.u;
-      bool vertex = false;
-      int index = 0;
-      k::signed_distance_feature(poly, x, &vertex, &index);
-      k::Vec2 d;
-      if (vertex) {
-        d = x - poly[index];
-      } else {
-        const k::Vec2 e = poly[(index + 1) % poly.size()] - poly[index];
-        d = k::Vec2(e.y(), -e.x());
-      }
-      n[i] = {d.x(), d.y()};
-    }
+    for (int i = 0; i < 3; ++i) n[i] = outward(sl.polygon(), k::rotate(-theta, sl.discs()[i]) - fit.u);
     return n;
   }
 
@@ -327,19 +324,7 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
       while (w < 0.5 && !(sl.pair_margin(end.i, end.j, th) < target)) th = end.theta + sigma * w, w *= 1.5;
       if (!(sl.pair_margin(end.i, end.j, th) < target)) continue;
       // The direction that separates: from the nearest point of P - P (floating point).
-      const k::Vec2 x = k::rotate(-th, sl.discs()[end.i] - sl.discs()[end.j]);
-      bool vertex = false;
-      int index = 0;
-      const auto& diff = sl.difference_body();
-      k::signed_distance_feature(diff, x, &vertex, &index);
-      k::Vec2 d;
-      if (vertex) {
-        d = x - diff[index];
-      } else {
-        const k::Vec2 e = diff[(index + 1) % diff.size()] - diff[index];
-        d = k::Vec2(e.y(), -e.x());
-      }
-      const DPoint n{d.x(), d.y()};
+      const DPoint n = outward(sl.difference_body(), k::rotate(-th, sl.discs()[end.i] - sl.discs()[end.j]));
       const Orientation e = orientation(th);
       if (!pr.prove([&](const auto& ch) { return ch.pair_apart(end.i, end.j, e, m, s_star, n); }, true)) continue;
       const double lo = theta0 - eps, hi = theta0 + eps;

@@ -2,7 +2,7 @@
 # The complete criterion from the command line: caged, escape, maxics --criterion, certify --criterion,
 # capture-region.
 set -u
-ics="$1"; data="$2"
+ics="$1"; data="$2"; here=$(cd "$(dirname "$0")" && pwd)
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fail=0; n=0
 ok() { n=$((n + 1)); if ! eval "$1"; then echo "FAIL: $1"; fail=$((fail + 1)); fi; }
@@ -28,37 +28,10 @@ JSON
 ok '[ $st -eq 0 ] && grep -q "<svg" "$tmp/e.svg"'
 # The path: starts at the object's pose, ends three diameters away, no sampled pose overlaps a
 # disc (an independent check in Python: point-in-polygon and segment distances).
-ok '$py - "$tmp/e.json" "$tmp/loose.json" <<'"'"'PY'"'"'
-import json, math, sys
-e = json.load(open(sys.argv[1])); s = json.load(open(sys.argv[2]))
-P = [tuple(map(float, v)) for v in s["polygon"]]; r = float(s["disc_radius"])
-Q = [tuple(map(float, q)) for q in s["discs"]]; pose0 = [float(x) for x in s["object_pose"]]
-path = e["path"]
-assert e["status"] == "found" and path[0] == pose0, path[0]
-def placed(p):
-    c, sn = math.cos(p[2]), math.sin(p[2])
-    return [(c * x - sn * y + p[0], sn * x + c * y + p[1]) for x, y in P]
-def dist(W, q):
-    best, inside = 1e300, True
-    for i in range(len(W)):
-        a, b = W[i], W[(i + 1) % len(W)]
-        ex, ey = b[0] - a[0], b[1] - a[1]
-        if ex * (q[1] - a[1]) - ey * (q[0] - a[0]) < 0: inside = False
-        t = max(0, min(1, ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (ex * ex + ey * ey)))
-        best = min(best, math.hypot(a[0] + t * ex - q[0], a[1] + t * ey - q[1]))
-    return -best if inside else best
-worst = 1e300
-for a, b in zip(path, path[1:]):
-    for k in range(1, 2001):
-        l = k / 2000
-        p = [a[i] + l * (b[i] - a[i]) for i in range(3)]
-        W = placed(p)
-        worst = min(worst, min(dist(W, q) - r for q in Q))
-cen = lambda p: [sum(v[i] for v in placed(p)) / len(P) for i in range(2)]
-d = max(math.dist(u, v) for u in P for v in P)
-assert worst > -1e-12, worst
-assert math.dist(cen(path[0]), cen(path[-1])) >= 3 * d
-PY'
+ok '$py -c "import json,sys; e=json.load(open(sys.argv[1])); s=json.load(open(sys.argv[2]))
+assert e[\"status\"]==\"found\" and e[\"path\"][0]==[float(x) for x in s[\"object_pose\"]]
+json.dump(e[\"path\"], open(sys.argv[3], \"w\"))" "$tmp/e.json" "$tmp/loose.json" "$tmp/e-path.json" &&
+    $py "$here/check_path.py" "$tmp/loose.json" "$tmp/e-path.json"'
 
 # MaxICS with both criteria: the complete one is longer here.
 out=$("$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --json)
@@ -102,36 +75,12 @@ cat > "$tmp/past.json" <<'JSON'
 JSON
 "$ics" certify "$tmp/past.json" --criterion complete --json > "$tmp/past-report.json"; st=$?
 ok '[ $st -eq 1 ]'
-ok '$py - "$tmp/past-report.json" "$tmp/past.json" <<'"'"'PY'"'"'
-import json, math, sys
-rep = json.load(open(sys.argv[1])); plan = json.load(open(sys.argv[2])); s = plan["scene"]
-w = rep["steps"][0]["witness"]
-assert rep["verdict"] == "refuted" and w["kind"] == "escape", w
-P = [tuple(map(float, v)) for v in s["polygon"]]; r = float(s["disc_radius"])
-Q = [tuple(map(float, q)) for q in s["discs"]]; Q[plan["steps"][0]["disc"]] = tuple(w["disc_position"])
-path = w["path"]
-def placed(p):
-    c, sn = math.cos(p[2]), math.sin(p[2])
-    return [(c * x - sn * y + p[0], sn * x + c * y + p[1]) for x, y in P]
-def dist(W, q):
-    best, inside = 1e300, True
-    for i in range(len(W)):
-        a, b = W[i], W[(i + 1) % len(W)]
-        ex, ey = b[0] - a[0], b[1] - a[1]
-        if ex * (q[1] - a[1]) - ey * (q[0] - a[0]) < 0: inside = False
-        t = max(0, min(1, ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (ex * ex + ey * ey)))
-        best = min(best, math.hypot(a[0] + t * ex - q[0], a[1] + t * ey - q[1]))
-    return -best if inside else best
-worst = 1e300
-for a, b in zip(path[1:], path[2:]):  # the first segment leaves the contacts
-    for k in range(0, 2001):
-        p = [a[i] + k / 2000 * (b[i] - a[i]) for i in range(3)]
-        worst = min(worst, min(dist(placed(p), q) - r for q in Q))
-cen = lambda p: [sum(v[i] for v in placed(p)) / len(P) for i in range(2)]
-d = max(math.dist(u, v) for u in P for v in P)
-assert worst > -1e-9, worst
-assert math.dist(cen(path[0]), cen(path[-1])) >= 2.9 * d
-PY'
+ok '$py -c "import json,sys; rep=json.load(open(sys.argv[1])); plan=json.load(open(sys.argv[2]))
+w=rep[\"steps\"][0][\"witness\"]; assert rep[\"verdict\"]==\"refuted\" and w[\"kind\"]==\"escape\", w
+s=plan[\"scene\"]; s[\"discs\"][plan[\"steps\"][0][\"disc\"]]=w[\"disc_position\"]
+json.dump(s, open(sys.argv[3], \"w\")); json.dump(w[\"path\"], open(sys.argv[4], \"w\"))" \
+    "$tmp/past-report.json" "$tmp/past.json" "$tmp/past-scene.json" "$tmp/past-path.json" &&
+    $py "$here/check_path.py" "$tmp/past-scene.json" "$tmp/past-path.json" --from-second'
 # Options the complete criterion does not take: exit 2.
 "$ics" certify "$tmp/r10.json" --criterion complete --exact-only > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
 "$ics" certify "$tmp/r10.json" --criterion complete --fp > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
