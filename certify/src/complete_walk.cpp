@@ -71,8 +71,13 @@ class Prover {
       : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_) {}
 
   const Body& body() const { return body_; }
-  int boxes = 0;
+  long boxes = 0;
   bool high_precision = false;
+  /// Boxes one step (or one refutation) may try before it is given up as unproven: a step that
+  /// creeps along a zero margin would otherwise subdivide without end.
+  static constexpr long kBoxBudget = 400000;
+  long budget_end = kBoxBudget;
+  void new_budget() { budget_end = boxes + kBoxBudget; }
 
   /// The floating-point scene with the discs of m at s.
   k::Scene scene_at(const Motion& m, double s) const {
@@ -88,7 +93,7 @@ class Prover {
   /// 512 bits when the intervals cannot.
   template <class F>
   bool prove(F f, bool leaf) {
-    ++boxes;
+    if (++boxes > budget_end) return false;
     {
       CGAL::Protect_FPU_rounding<true> guard;
       if (f(iv_)) return true;
@@ -267,6 +272,7 @@ Witness unproven(const std::string& why, double s) {
 /// Certifies one step from the slab it starts in; on success `slab` is where it ends.
 /// On failure *s_fail is where no piece could be proven.
 bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
+  pr.new_budget();
   double s = 0, len = 1;
   bool fresh = false;
   while (s < 1) {
@@ -294,7 +300,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
       fresh = true;
     }
     len /= 2;
-    if (len < 1e-9) {
+    if (len < 1e-9 || pr.boxes > pr.budget_end) {
       *s_fail = s;
       return false;
     }
@@ -306,6 +312,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
 /// and at s* no common point from there to where a pair is apart.
 std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Pose3& pose, double theta0,
                                     double s_fail, const k::Scene& start_scene, bool with_path) {
+  pr.new_budget();
   const double eps = 1e-9;
   // Well past the break first: a wider gap makes the proof and the escape path easy.
   for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) {
@@ -383,6 +390,7 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
 /// (S) with the first slab: the object at its pose is enclosed and inside the slab, whose ends are
 /// jammed and whose pairs meet at the start.
 std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, const exact::Pose3& pose, double theta0) {
+  pr.new_budget();
   Motion still;
   still.q = q;
   const k::Scene start_scene = pr.scene_at(still, 0);
@@ -438,7 +446,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     Motion m;
     m.q = q, m.k = st.disc;
     m.to = {exact::rational(st.to[0].text), exact::rational(st.to[1].text)};
-    const int boxes0 = pr.boxes;
+    const long boxes0 = pr.boxes;
     pr.high_precision = false;
     if (rep.start == Verdict::Refuted || (rep.first_failure && *rep.first_failure < sr.index)) {
       // After a failure the cage is not known: the later steps are not decided.
@@ -457,7 +465,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     }
     first_caged = false;
     sr.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
-    sr.cells = pr.boxes - boxes0;
+    sr.cells = static_cast<int>(pr.boxes - boxes0);
     if (sr.verdict == Verdict::Certified) (pr.high_precision ? rep.exact_steps : rep.filtered_steps)++;
     if (const k::CompleteCage c = k::hole_interval(pr.scene_at(m, 1), slab ? slab->mid : theta0); c.caged())
       sr.min_margin = c.margin;
