@@ -428,6 +428,10 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
   if (!start_ok) {
     rep.start = Verdict::Refuted;
     const k::CompleteCage c = k::caged(start_scene);
+    // As for the paper's criterion: a plan that starts uncaged needs approach steps.
+    if (!c.caged() && first == 0)
+      throw io::InputError("steps", "the plan does not start caged (complete criterion: " + c.message +
+                                        ") and has no approach steps");
     Witness w = c.caged() ? unproven("the start could not be proven caged", 0) : Witness{};
     if (!c.caged()) {
       w.kind = "not-caged";
