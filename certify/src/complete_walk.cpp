@@ -63,6 +63,9 @@ DPoint outward(const std::vector<k::Vec2>& poly, const k::Vec2& x) {
 struct Slab {
   double a = 0, b = 0;  ///< orientations of the two jammed ends (a < b)
   double mid = 0;       ///< the middle of the hole interval they were chosen around
+  /// The hole exists at every orientation: no ends; the pairs must meet all around, from 0 to
+  /// 2 pi exactly (orientation(2 pi) is orientation(0): the pieces close the circle).
+  bool whole = false;
 };
 
 class Prover {
@@ -116,7 +119,12 @@ class Prover {
   /// jam band to where the jam is deepest.
   std::optional<Slab> guess(const k::Scene& sc, double theta_ref) const {
     const k::CompleteCage c = k::hole_interval(sc, theta_ref);
-    if (c.status != k::CompleteStatus::Caged || c.whole_circle) return std::nullopt;
+    if (c.status != k::CompleteStatus::Caged) return std::nullopt;
+    if (c.whole_circle) {
+      Slab w;
+      w.whole = true, w.a = 0, w.b = 2 * M_PI, w.mid = theta_ref;
+      return w;
+    }
     const k::CompleteSlices sl(sc);
     Slab s;
     s.a = deepest(sl, c.lo, -1);
@@ -235,8 +243,10 @@ class Prover {
   }
 
   /// (J) and (M) for the slab on [s0, s1].
+  /// With every pair meeting at every orientation, a hole never touches the outside (both are
+  /// open in the free space): no jams are needed.
   bool piece(const Motion& m, const Slab& sl, double s0, double s1) {
-    return jam_on(m, sl.a, s0, s1) && jam_on(m, sl.b, s0, s1) &&
+    return (sl.whole || (jam_on(m, sl.a, s0, s1) && jam_on(m, sl.b, s0, s1))) &&
            over_arc(sl.a, sl.b, [&](double a, double b) { return pairs_on(m, a, b, s0, s1); });
   }
 
@@ -289,8 +299,9 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
       if (g) {
         // An end that moves outwards keeps the old slab inside the new one (a merge across a band
         // that vanished, say): nothing to show. An end that moves inwards needs the jam between.
-        const bool a_ok = g->a <= slab.a || pr.jam_arc(m, slab.a, g->a, s);
-        const bool b_ok = a_ok && (g->b >= slab.b || pr.jam_arc(m, g->b, slab.b, s));
+        // From the whole circle to a slab: the component could be anywhere; not shown.
+        const bool a_ok = g->whole || (!slab.whole && (g->a <= slab.a || pr.jam_arc(m, slab.a, g->a, s)));
+        const bool b_ok = a_ok && (g->whole || g->b >= slab.b || pr.jam_arc(m, g->b, slab.b, s));
         if (a_ok && b_ok) {
           slab = *g;
           fresh = true;
@@ -401,7 +412,7 @@ std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, cons
   // theta0 inside one of the slab's base pieces (those the pair proofs tile it with), or inside
   // two neighbours together when it is too close to the point between them.
   const std::vector<double> p = arc_points(slab->a, slab->b);
-  bool inside = false;
+  bool inside = slab->whole;
   for (size_t j = 0; j + 1 < p.size() && !inside; ++j) {
     if (!(p[j] - 1e-6 <= theta0 && theta0 <= p[j + 1] + 1e-6)) continue;
     inside = angle_inside(pose, orientation(p[j]), orientation(p[j + 1])) ||

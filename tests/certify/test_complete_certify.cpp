@@ -262,3 +262,28 @@ TEST_CASE("complete certifier: one step 1e-20 below and above the exact MaxICS w
     }
   }
 }
+
+TEST_CASE("complete certifier: a loose cage where the object turns freely (the hole at every orientation)",
+          "[certify][complete]") {
+  // A square of side 1/4 between three discs of radius 1 whose centres are 2.2 apart: the gaps
+  // (0.2) are narrower than the square at any orientation, the hole holds it at every one. The
+  // paper's criterion has no frame here (contact edges 0, 1, 2 of a square do not span).
+  const double h = 2.2 * std::sqrt(3.0) / 2;
+  kernel::Scene s;
+  s.polygon = {{-0.125, -0.125}, {0.125, -0.125}, {0.125, 0.125}, {-0.125, 0.125}};
+  s.disc_radius = 1;
+  s.object_pose = {1.1, h / 3, 0.3};
+  s.discs = {Vec2(0, 0), Vec2(2.2, 0), Vec2(1.1, h)};
+  const io::SceneSpec spec = io::from_kernel(s);
+  const kernel::CompleteCage c = kernel::caged(io::to_kernel(spec));
+  REQUIRE(c.caged());
+  REQUIRE(c.whole_circle);
+  const Vec2 out = Vec2(-std::cos(M_PI / 6), -std::sin(M_PI / 6));
+  // Widening one gap to about 0.22 keeps the square in (its width is at least 1/4).
+  CHECK(certify::certify_plan(one_step(spec, 0, out, 0.02, "complete")).verdict == Verdict::Certified);
+  // To about 0.4: the square leaves, and the certifier proves it.
+  const certify::Report far = certify::certify_plan(one_step(spec, 0, out, 0.2, "complete"));
+  REQUIRE(far.verdict == Verdict::Refuted);
+  REQUIRE(far.steps[0].witness);
+  CHECK(far.steps[0].witness->kind == "escape");
+}
