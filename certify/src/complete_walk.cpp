@@ -319,17 +319,45 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
   return true;
 }
 
-/// The first caged step refuted: the hole at the object's orientation survives over [0, s*]
-/// and at s* no common point from there to where a pair is apart.
-std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Pose3& pose, double theta0,
-                                    double s_fail, const k::Scene& start_scene, bool with_path) {
+constexpr double kRefEps = 1e-9;  ///< half-width of the orientation box around a reference
+
+/// At the plan's start: the hole at the object's orientation (a box theta0 +- 1e-9 holding the
+/// pose angle) from s_from to s_end of the first caged step m. At an immobilizing start it is a
+/// point at s = 0 (no box around it is free of common points): then from a small s_from on,
+/// where the object's vertex mean is again enclosed by the pairs' triangle. Returns s_from.
+std::optional<double> start_hole(Prover& pr, const Motion& m, const exact::Pose3& pose, double theta0, double s_end) {
+  const double lo = theta0 - kRefEps, hi = theta0 + kRefEps;
+  if (!angle_inside(pose, orientation(lo), orientation(hi))) return std::nullopt;
+  for (double f0 : {0.0, 1e-9, 1e-6, 1e-3}) {
+    const double s0 = f0 * s_end;
+    if (s0 > 0) {
+      const k::Scene sc0 = pr.scene_at(m, s0);
+      std::array<DPoint, 3> w;
+      std::array<QPoint, 3> q0;
+      for (int kk = 0; kk < 3; ++kk) {
+        w[kk] = pr.pair_point(sc0, theta0, kPairs[kk][0], kPairs[kk][1]);
+        q0[kk] = m.at(kk, Q(s0));  // the double s0 exactly
+      }
+      if (!start_enclosed(pr.body(), q0, pose, w)) continue;
+    }
+    if (pr.hole_on(m, lo, hi, s0, s_end)) return s0;
+  }
+  return std::nullopt;
+}
+
+/// A step refuted: `hole_until(s*)` shows the hole at orientation theta_ref is the object's up to
+/// s* (it returns a note, or nothing when it cannot); then at s* no common point from there to an
+/// orientation where a pair is proven apart. `pose_scene`: the object's pose for the escape path
+/// (unset: the hole's centre at theta_ref).
+template <class HoleUntil>
+std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, double s_fail, const k::Pose* pose,
+                              bool with_path, HoleUntil hole_until) {
   pr.new_budget();
-  const double eps = 1e-9;
   // Well past the break first: a wider gap makes the proof and the escape path easy.
   for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) {
     const double s_star = std::min(1.0, s_fail + frac * (1 - s_fail) + 1e-12);
     const k::Scene sc = pr.scene_at(m, s_star);
-    const k::CompleteCage c = k::hole_interval(sc, theta0);
+    const k::CompleteCage c = k::hole_interval(sc, theta_ref);
     if (c.status != k::CompleteStatus::Escapes || c.reason != k::EscapeReason::Opening) continue;
     const bool up = c.upper.kind == k::HoleEnd::Kind::Opening;
     const k::HoleEnd& end = up ? c.upper : c.lower;
@@ -345,41 +373,16 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
       const DPoint n = outward(sl.difference_body(), k::rotate(-th, sl.discs()[end.i] - sl.discs()[end.j]));
       const Orientation e = orientation(th);
       if (!pr.prove([&](const auto& ch) { return ch.pair_apart(end.i, end.j, e, m, s_star, n); }, true)) continue;
-      const double lo = theta0 - eps, hi = theta0 + eps;
-      if (!angle_inside(pose, orientation(lo), orientation(hi))) return std::nullopt;
-      // The hole at the object's orientation from s_from to s*. At an immobilizing start it is a
-      // point at s = 0 (no box around it is free of common points): then from a small s_from on,
-      // where the object's vertex mean is again enclosed by the pairs' triangle.
-      double s_from = -1;
-      for (double f0 : {0.0, 1e-9, 1e-6, 1e-3}) {
-        const double s0 = f0 * s_star;
-        if (s0 > 0) {
-          const k::Scene sc0 = pr.scene_at(m, s0);
-          std::array<DPoint, 3> w;
-          std::array<QPoint, 3> q0;
-          for (int kk = 0; kk < 3; ++kk) {
-            w[kk] = pr.pair_point(sc0, theta0, kPairs[kk][0], kPairs[kk][1]);
-            q0[kk] = m.at(kk, Q(s0));  // the double s0 exactly
-          }
-          if (!start_enclosed(pr.body(), q0, pose, w)) continue;
-        }
-        if (pr.hole_on(m, lo, hi, s0, s_star)) {
-          s_from = s0;
-          break;
-        }
-      }
-      if (s_from < 0) return std::nullopt;
-      const double from = up ? hi : lo;
+      const std::optional<std::string> how = hole_until(s_star);
+      if (!how) return std::nullopt;
+      const double from = theta_ref + sigma * kRefEps;
       const double a = std::min(from, th), b = std::max(from, th);
       if (!pr.over_arc(a, b, [&](double x0, double x1) { return pr.no_triple_on(m, x0, x1, s_star); })) continue;
       Witness wt;
       wt.kind = "escape";
       char buf[200];
       std::snprintf(buf, sizeof buf, "no cage could be proven past s = %.9g; the escape is proven at s = %.9g", s_fail, s_star);
-      wt.note = buf;
-      if (s_from > 0)
-        wt.note += std::string("; the start is immobilizing: the hole at the object's orientation is proven from s = ") +
-                   std::to_string(s_from) + " on, where the pairs' triangle encloses the object again";
+      wt.note = buf + *how;
       wt.s = s_star;
       wt.theta = th;
       wt.i = end.i, wt.j = end.j;
@@ -387,7 +390,13 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
       if (m.k >= 0) wt.disc_x = sc.discs[m.k].x(), wt.disc_y = sc.discs[m.k].y();
       if (with_path) {
         k::Scene esc = sc;
-        esc.object_pose = start_scene.object_pose;
+        if (pose) {
+          esc.object_pose = *pose;
+        } else {
+          k::OffsetFit fit;
+          sl.jam_margin(theta_ref, &fit);
+          esc.object_pose = sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref);
+        }
         const k::EscapePath path = k::escape_path(esc);
         if (path.status == k::EscapeStatus::Found)
           for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
@@ -396,6 +405,29 @@ std::optional<Witness> refute_first(Prover& pr, const Motion& m, const exact::Po
     }
   }
   return std::nullopt;
+}
+
+/// The hole at orientation `mid` at the start of step m is the object's: the hole at the object's
+/// orientation through the first step (start_hole), then, step by step, the hole on the arc from
+/// the previous reference to the slab's middle at the step's start and on a box around that
+/// middle for the whole step. Returns a note, or nothing when a link is not proven.
+std::optional<std::string> hole_chain(Prover& pr, const std::vector<Motion>& done, const std::vector<double>& mids,
+                                      const Motion& m, double mid, const exact::Pose3& pose, double theta0) {
+  pr.new_budget();
+  const std::optional<double> s_from = start_hole(pr, done[0], pose, theta0, 1.0);
+  if (!s_from) return std::nullopt;
+  auto arc = [&](const Motion& mm, double a, double b) {
+    if (a == b) return true;
+    return pr.over_arc(std::min(a, b), std::max(a, b), [&](double x, double y) { return pr.hole_on(mm, x, y, 0, 0); });
+  };
+  double th = theta0;
+  for (size_t j = 1; j < done.size(); ++j) {
+    if (!arc(done[j], th, mids[j]) || !pr.hole_on(done[j], mids[j] - kRefEps, mids[j] + kRefEps, 0, 1)) return std::nullopt;
+    th = mids[j];
+  }
+  if (!arc(m, th, mid)) return std::nullopt;
+  return "; the hole is followed from the object's orientation at the start through " + std::to_string(done.size()) +
+         " certified step(s)" + (*s_from > 0 ? " (from s = " + std::to_string(*s_from) + " of the first: an immobilizing start)" : "");
 }
 
 /// (S) with the first slab: the object at its pose is enclosed and inside the slab, whose ends are
@@ -453,7 +485,10 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     rep.verdict = Verdict::Refuted;
     rep.first_failure = static_cast<int>(first);
   }
-  bool first_caged = true;
+  // The caged steps certified so far and the slab's middle at the start of each: the chain a
+  // refutation in a later step follows from the object's hole at the start.
+  std::vector<Motion> done;
+  std::vector<double> mids;
   for (size_t i = first; i < plan.steps.size(); ++i) {
     const auto& st = plan.steps[i];
     StepReport sr;
@@ -469,16 +504,32 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
       sr.witness = unproven("after an earlier failure", 0);
     } else {
       double s_fail = 0;
+      const double mid = slab->mid;
       if (prove_step(pr, m, *slab, &s_fail)) {
         sr.verdict = Verdict::Certified;
+        done.push_back(m);
+        mids.push_back(mid);
       } else {
         sr.verdict = Verdict::Refuted;
         std::optional<Witness> w;
-        if (first_caged) w = refute_first(pr, m, pose, theta0, s_fail, start_scene, options.escape_paths);
+        if (done.empty()) {
+          const k::Pose p0 = start_scene.object_pose;
+          w = refute(pr, m, theta0, s_fail, &p0, options.escape_paths, [&](double s_star) -> std::optional<std::string> {
+            const std::optional<double> s_from = start_hole(pr, m, pose, theta0, s_star);
+            if (!s_from) return std::nullopt;
+            if (*s_from == 0) return std::string();
+            return "; the start is immobilizing: the hole at the object's orientation is proven from s = " +
+                   std::to_string(*s_from) + " on, where the pairs' triangle encloses the object again";
+          });
+        } else if (const std::optional<std::string> chain = hole_chain(pr, done, mids, m, mid, pose, theta0)) {
+          w = refute(pr, m, mid, s_fail, nullptr, options.escape_paths, [&](double s_star) -> std::optional<std::string> {
+            if (!pr.hole_on(m, mid - kRefEps, mid + kRefEps, 0, s_star)) return std::nullopt;
+            return *chain;
+          });
+        }
         sr.witness = w ? *w : unproven("neither a cage nor an escape could be proven past this s", s_fail);
       }
     }
-    first_caged = false;
     sr.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
     sr.cells = static_cast<int>(pr.boxes - boxes0);
     if (sr.verdict == Verdict::Certified) (pr.high_precision ? rep.exact_steps : rep.filtered_steps)++;
@@ -522,7 +573,9 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     double s_fail = 0;
     if (!prove_step(pr, lo, *slab, &s_fail)) continue;
     if (prove_step(pr, hi, s_hi, &s_fail)) continue;
-    const std::optional<Witness> w = refute_first(pr, hi, pose, theta0, s_fail, pr.scene_at(hi, 0), false);
+    const std::optional<Witness> w = refute(pr, hi, theta0, s_fail, nullptr, false, [&](double s_star) {
+      return start_hole(pr, hi, pose, theta0, s_star) ? std::optional<std::string>("") : std::nullopt;
+    });
     if (!w) continue;
     ExactMaxIcs r;
     // The bracket in length: t_lo |v| from below, s* t_hi |v| from above (MPFI, outward).

@@ -287,3 +287,34 @@ TEST_CASE("complete certifier: a loose cage where the object turns freely (the h
   REQUIRE(far.steps[0].witness);
   CHECK(far.steps[0].witness->kind == "escape");
 }
+
+TEST_CASE("complete certifier: an escape after certified steps is proven by following the hole from the start",
+          "[certify][complete]") {
+  // The unit triangle, r = 1/10: two small moves that keep the cage, then disc 1 far past the
+  // complete MaxICS.
+  io::PlanSpec p = one_step(io::from_kernel(oracle::midpoint_triangle(0.1)), 0, Vec2(0, -1), 0.02, "complete");
+  io::PlanSpec second = one_step(p.scene, 2, Vec2(-1, -1).normalized(), 0.015);
+  io::PlanSpec third = one_step(p.scene, 1, Vec2(0, 1), 0.5);
+  p.steps.push_back(second.steps[0]);
+  p.steps.push_back(third.steps[0]);
+  const certify::Report rep = certify::certify_plan(p);
+  REQUIRE(rep.steps.size() == 3);
+  CHECK(rep.steps[0].verdict == Verdict::Certified);
+  CHECK(rep.steps[1].verdict == Verdict::Certified);
+  REQUIRE(rep.steps[2].verdict == Verdict::Refuted);
+  REQUIRE(rep.steps[2].witness);
+  const certify::Witness& w = *rep.steps[2].witness;
+  INFO(w.kind << ": " << w.note);
+  CHECK(w.kind == "escape");
+  CHECK(w.note.find("followed from the object's orientation") != std::string::npos);
+  if (!w.path.empty()) {
+    kernel::Scene at = io::to_kernel(p.scene);
+    at.discs[0] = {io::to_kernel(second.scene).discs[0].x(), io::to_kernel(second.scene).discs[0].y() - 0.02};
+    at.discs[2] += 0.015 * Vec2(-1, -1).normalized();
+    at.discs[1] = {w.disc_x, w.disc_y};
+    std::vector<kernel::Pose> path;
+    for (const auto& q : w.path) path.push_back({q[0], q[1], q[2]});
+    const oracle::PathCheck pc = oracle::check_path(at, path, 1e-3);
+    CHECK(pc.min_clearance > -1e-12);
+  }
+}
