@@ -70,8 +70,9 @@ struct Slab {
 
 class Prover {
  public:
-  Prover(const io::SceneSpec& scene, const exact::Frame& f)
-      : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_) {}
+  /// mpfi_only: no Interval_nt filter, every check in MPFI (the reference the filter is tested against).
+  Prover(const io::SceneSpec& scene, const exact::Frame& f, bool mpfi_only = false)
+      : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_), mpfi_only_(mpfi_only) {}
 
   const Body& body() const { return body_; }
   long boxes = 0;
@@ -97,11 +98,11 @@ class Prover {
   template <class F>
   bool prove(F f, bool leaf) {
     if (++boxes > budget_end) return false;
-    {
+    if (!mpfi_only_) {
       CGAL::Protect_FPU_rounding<true> guard;
       if (f(iv_)) return true;
     }
-    if (!leaf) return false;
+    if (!leaf && !mpfi_only_) return false;
     for (mpfr_prec_t p : {128, 512}) {
       Mpfi::precision() = p;
       const Checker<Mpfi> mp(body_);
@@ -267,6 +268,7 @@ class Prover {
   Body body_;
   k::Scene base_;
   Checker<Iv> iv_;
+  bool mpfi_only_ = false;
 };
 
 Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
@@ -459,7 +461,7 @@ std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, cons
 
 void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
                          Report& rep, const CertifyOptions& options) {
-  Prover pr(plan.scene, f);
+  Prover pr(plan.scene, f, options.exact_only);
   const exact::Pose3 pose = exact::pose_of(plan.scene.object_pose);
   const double theta0 = plan.scene.object_pose[2].value;
   Motion still;
@@ -530,9 +532,9 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
         sr.witness = w ? *w : unproven("neither a cage nor an escape could be proven past this s", s_fail);
       }
     }
-    sr.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
+    sr.decided_by = pr.high_precision || options.exact_only ? DecidedBy::Exact : DecidedBy::Filter;
     sr.cells = static_cast<int>(pr.boxes - boxes0);
-    if (sr.verdict == Verdict::Certified) (pr.high_precision ? rep.exact_steps : rep.filtered_steps)++;
+    if (sr.verdict == Verdict::Certified) (pr.high_precision || options.exact_only ? rep.exact_steps : rep.filtered_steps)++;
     if (const k::CompleteCage c = k::hole_interval(pr.scene_at(m, 1), slab ? slab->mid : theta0); c.caged())
       sr.min_margin = c.margin;
     q[st.disc] = m.to;

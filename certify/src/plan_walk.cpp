@@ -44,7 +44,7 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
                   : plan.criterion == "complete" ? kernel::Criterion::Complete
                                                  : kernel::Criterion::Ics;
   const bool complete = rep.criterion == kernel::Criterion::Complete;
-  if (complete && !options.exact_only && options.ics_first) {
+  if (complete && options.ics_first) {
     // An ICS region is inescapable: a plan the paper's criterion certifies (exactly) keeps the
     // object caged under the complete one too. Tried first: it is fast and exact, also where
     // the complete certificates would need margins below a double's resolution.
@@ -104,8 +104,6 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
   const bool had_approach = i > 0;
   if (complete) {
     // The complete criterion: certificates of boxes of (theta, s) (complete_walk.cpp).
-    if (options.exact_only)
-      throw io::InputError("criterion", "--exact-only applies to the paper's criterion (the complete one has no separate exact path)");
     complete::certify_caged_steps(plan, f, q, i, rep, options);
     return rep;
   }

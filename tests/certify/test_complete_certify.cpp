@@ -154,6 +154,13 @@ TEST_CASE("complete certifier: one-step plans just inside and just past the comp
     CHECK(in.criterion == kernel::Criterion::Complete);
     CHECK(in.start == Verdict::Certified);
     CHECK(in.verdict == Verdict::Certified);
+    if (tried <= 2) {
+      // The filtered path against MPFI alone (no Interval_nt): the same verdicts.
+      certify::CertifyOptions mp = opt;
+      mp.exact_only = true;
+      mp.escape_paths = false;
+      CHECK(certify::certify_plan(one_step(spec, k, dir, 0.97 * m.max_ics), mp).verdict == in.verdict);
+    }
     const certify::Report past = certify::certify_plan(one_step(spec, k, dir, 1.03 * m.max_ics), opt);
     REQUIRE(past.verdict == Verdict::Refuted);
     REQUIRE(past.steps.size() == 1);
@@ -219,12 +226,7 @@ TEST_CASE("complete certifier: the paper's plans are complete-caged too", "[cert
   }
 }
 
-TEST_CASE("complete certifier: options it does not take are refused", "[certify][complete][input]") {
-  const io::SceneSpec spec = io::from_kernel(oracle::midpoint_triangle(0));
-  certify::CertifyOptions opt;
-  opt.criterion = kernel::Criterion::Complete;
-  opt.exact_only = true;
-  CHECK_THROWS_AS(certify::certify_plan(one_step(spec, 0, Vec2(0, -1), 0.1), opt), io::InputError);
+TEST_CASE("complete certifier: a criterion it does not know is refused", "[certify][complete][input]") {
   io::JsonValue bad = io::parse_json(R"({"format": "ics-plan/1", "criterion": "strict", "scene": {}, "steps": []})");
   CHECK_THROWS_AS(io::parse_plan(bad), io::InputError);
 }

@@ -82,7 +82,9 @@ json.dump(s, open(sys.argv[3], \"w\")); json.dump(w[\"path\"], open(sys.argv[4],
     "$tmp/past-report.json" "$tmp/past.json" "$tmp/past-scene.json" "$tmp/past-path.json" &&
     $py "$here/check_path.py" "$tmp/past-scene.json" "$tmp/past-path.json" --from-second'
 # Options the complete criterion does not take: exit 2.
-"$ics" certify "$tmp/r10.json" --criterion complete --exact-only > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
+# --exact-only: every box in MPFI (no Interval_nt filter first): the same verdict.
+"$ics" certify "$tmp/r10.json" --criterion complete --exact-only --json > "$tmp/r10-mpfi.json"; st=$?
+ok '[ $st -eq 0 ] && grep -q "\"decided_by\": \"exact\"" "$tmp/r10-mpfi.json"'
 "$ics" certify "$tmp/r10.json" --criterion complete --fp > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
 "$ics" certify "$tmp/r10.json" --criterion strict > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
 "$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion nonsense > /dev/null 2>&1; st=$?
