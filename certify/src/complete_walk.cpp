@@ -467,12 +467,18 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
   Motion still;
   still.q = q;
   const k::Scene start_scene = pr.scene_at(still, 0);
+  // A disc overlapping the object at its pose (beyond the kernel's tolerance) makes the question
+  // meaningless: invalid input without approach steps, a refuted start with them.
+  const k::CompleteCage at_start = k::caged(start_scene);
+  if (at_start.status == k::CompleteStatus::Collides && first == 0)
+    throw io::InputError("discs", at_start.message + " (complete criterion)");
   // The start (S) and its slab.
-  std::optional<Slab> slab = prove_start(pr, q, pose, theta0);
+  std::optional<Slab> slab;
+  if (at_start.status != k::CompleteStatus::Collides) slab = prove_start(pr, q, pose, theta0);
   const bool start_ok = slab.has_value();
   if (!start_ok) {
     rep.start = Verdict::Refuted;
-    const k::CompleteCage c = k::caged(start_scene);
+    const k::CompleteCage& c = at_start;
     // As for the paper's criterion: a plan that starts uncaged needs approach steps.
     if (!c.caged() && first == 0)
       throw io::InputError("steps", "the plan does not start caged (complete criterion: " + c.message +
@@ -521,7 +527,8 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
             if (!s_from) return std::nullopt;
             if (*s_from == 0) return std::string();
             return "; the start is immobilizing: the hole at the object's orientation is proven from s = " +
-                   std::to_string(*s_from) + " on, where the pairs' triangle encloses the object again";
+                   std::to_string(*s_from) + " on, where the pairs' triangle encloses the object again (that the "
+                   "object is still at its pose there is assumed)";
           });
         } else if (const std::optional<std::string> chain = hole_chain(pr, done, mids, m, mid, pose, theta0)) {
           w = refute(pr, m, mid, s_fail, nullptr, options.escape_paths, [&](double s_star) -> std::optional<std::string> {
