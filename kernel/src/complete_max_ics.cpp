@@ -124,6 +124,7 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
   const Vec2 v = dir.normalized();
   const double d = kernel::diameter(scene.polygon);
   const double tol_travel = options.travel_tolerance * d, limit = options.max_travel * d;
+  const double hole_tol = std::max(options.cage.contact_tolerance * d, scene_rounding(scene));
   const double two_pi = 2 * M_PI;
   std::vector<Interval> reach{{out.start.lo, out.start.hi}};
   if (out.start.whole_circle) reach = {{scene.object_pose.theta - M_PI, scene.object_pose.theta + M_PI}};
@@ -172,8 +173,13 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
     if (ok) {
       const CompleteSlices next = slices_at(s + D);
       std::vector<Interval> holes;
+      // The scan takes a jam margin above -tolerance for a hole: a band shallower than that
+      // joins the intervals on its sides (conservative: the reachable set only grows). It was
+      // 0.01 x the step, and a triangle's band 6.5e-4 deep at the first step (0.065) joined an
+      // interval 1.6 rad away whose opening ended the walk at 0.113, below the ICS MaxICS 0.311;
+      // now 1e-4 x the step, and never below the contact tolerance.
       for (const Interval& E : merged(ext)) {
-        const auto h = holes_in(next, E.lo, E.hi, 0.01 * D, &out.evaluations);
+        const auto h = holes_in(next, E.lo, E.hi, std::min(0.01 * D, std::max(hole_tol, 1e-4 * D)), &out.evaluations);
         holes.insert(holes.end(), h.begin(), h.end());
       }
       // A hole of the extension that meets no reachable interval lies past a jam band the

@@ -241,6 +241,38 @@ TEST_CASE("complete criterion is never stricter than the paper's: complete MaxIC
   CHECK(longer > 0);  // the criterion is sufficient only: some motions go further
 }
 
+TEST_CASE("regression: a shallow jam neck taken for a passage made the complete MaxICS shorter than the ICS one",
+          "[complete][regression]") {
+  // A random triangle (the benchmark pool's instance 40, r = 0.03): the first step of the walk
+  // (0.065) scanned the holes with a tolerance of 0.01 x the step, so a jam band less than
+  // 6.5e-4 deep joined the object's interval to one 1.6 rad away; that one opened at 0.1127,
+  // reported as the cage's end although the ICS criterion alone holds to 0.3112.
+  kernel::Scene s;
+  s.polygon = {{-0.57811675485757263, 1.0916899016624575}, {-1.2710382385250492, -0.009031885907306636},
+               {1.1059663770424746, -0.9039531119668226}};
+  s.disc_radius = 0.03;
+  s.object_pose = {-0.69436835659747442, -0.37790832774700922, 2.8065505265579356};
+  s.discs = {Vec2(-0.95573991055865881, -0.51254623571296609), Vec2(-0.32140818000192672, -0.055729216094952183),
+             Vec2(0.064261225784008835, -1.1808616665486915)};
+  s.contact_edges = {2, 1, 0};
+  const Vec2 dir(0.52790106585922836, -0.84930587226551679);
+  const kernel::MaxIcsResult ics = kernel::max_ics(s, 2, dir);
+  REQUIRE(ics.status == kernel::MaxIcsStatus::Ok);
+  CHECK(ics.max_ics == Approx(0.311188).epsilon(1e-5));
+  const kernel::CompleteMaxIcs c = kernel::max_ics_complete(s, 2, dir);
+  INFO(c.message);
+  REQUIRE(c.status == kernel::MaxIcsStatus::Ok);
+  CHECK(c.max_ics >= ics.max_ics - 1e-9 * kernel::diameter(s.polygon));
+  // The flood fill (no shared code) agrees that the object is still caged at 0.3, between the
+  // old figure and the ICS one.
+  kernel::Scene at = s;
+  at.discs[2] += 0.3 * dir;
+  at = centred(at);
+  REQUIRE(kernel::caged(at).caged());
+  const double d = kernel::diameter(s.polygon);
+  CHECK(oracle::flood_cage(at, 1e-3 * d, 1800, 1.5 * d + 1.0, 4000000).verdict == oracle::FloodVerdict::Caged);
+}
+
 TEST_CASE("complete MaxICS: the same after rigid motions and scalings of the scene", "[complete][invariance]") {
   const kernel::Scene base = centred(oracle::notes_pentagon());
   const kernel::CompleteMaxIcs ref = kernel::max_ics_complete(base, 0, Vec2(1, -2));
