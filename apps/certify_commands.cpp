@@ -56,9 +56,8 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
   ce::CertifyOptions options;
   options.exact_only = exact_only;
   options.criterion = criterion_option(criterion);
-  if (fp && options.criterion.value_or(plan.criterion == "complete" ? k::Criterion::Complete : k::Criterion::Ics) ==
-                k::Criterion::Complete)
-    throw UsageError("--fp: the floating-point plan check is the paper's criterion's (use `ics caged` per configuration)");
+  const k::Criterion chosen =
+      options.criterion.value_or(plan.criterion == "complete" ? k::Criterion::Complete : k::Criterion::Ics);
   if (progress)
     options.progress = [&](size_t done, size_t total) {
       progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
@@ -68,7 +67,9 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
   std::vector<std::string> fpv;
   std::string fp_start;
   if (fp) {
-    const planner::FpPlanCheck c = planner::check_plan_fp(plan);
+    io::PlanSpec checked = plan;  // the floating-point check with the criterion the exact one uses
+    checked.criterion = k::to_string(chosen);
+    const planner::FpPlanCheck c = planner::check_plan_fp(checked);
     for (const auto& st : c.steps) fpv.push_back(st.caged ? "certified" : "refuted");
     fp_start = c.start_caged ? "certified" : "refuted";
   }

@@ -63,6 +63,7 @@ void require_solved(const pl::PlanResult& r) {
 
 json plan_summary(const pl::PlanResult& r, pl::Method m, double seconds) {
   return json{{"method", pl::to_string(m)},
+              {"criterion", k::to_string(r.criterion)},
               {"max_translation_step", r.max_translation_step},
               {"max_rotation_step_deg", r.max_rotation_step * 180 / kPi},
               {"steps", r.plan.steps.size()},
@@ -205,13 +206,17 @@ int run_grasp(const std::string& path, int top, bool as_json) {
 }
 
 int run_plan(const std::string& path, const std::string& goal_text, const std::string& out, const std::string& svg_dir,
-             const std::string& method, bool force, bool as_json, bool check, int max_moves, double slack) {
+             const std::string& method, bool force, bool as_json, bool check, int max_moves, double slack,
+             const std::string& criterion) {
   const io::SceneSpec spec = io::load_scene(path);
   const auto g = parse_numbers(goal_text, 3, "--goal");
   if (max_moves < 1) throw UsageError("--max-moves: must be at least 1");
   if (!(slack >= 0 && slack < 1e-3)) throw UsageError("--slack: must be a number in [0, 1e-3)");
   pl::Options o;
   o.method = parse_method(method);
+  o.criterion = criterion == "complete" ? k::Criterion::Complete : k::Criterion::Ics;
+  if (o.criterion == k::Criterion::Complete && o.method != pl::Method::Direct)
+    throw UsageError("--criterion complete: plans with --method direct only (the paper's method is built on the ICS)");
   o.max_moves = max_moves;
   o.slack = slack;
   o.progress = terminal_progress();
@@ -342,7 +347,7 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
 
 void add_planner_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
-    std::string scene, goal, out, svg_dir, method = "direct", demo_out = "demo-out";
+    std::string scene, goal, out, svg_dir, method = "direct", demo_out = "demo-out", criterion = "ics";
     int top = 5, max_moves = 20000;
     double slack = pl::Options{}.slack;
     bool json = false, force = false, no_certify = false;
@@ -362,6 +367,10 @@ void add_planner_commands(CLI::App& app, std::function<int()>& action) {
   pn->add_option("-o,--output", o->out, "plan file to write (- for standard output)")->required();
   pn->add_option("--svg-dir", o->svg_dir, "also write pictures and the plan viewer (viewer.html) into this folder");
   pn->add_option("--method", o->method, "paper or direct (default direct)");
+  pn->add_option("--criterion", o->criterion,
+                 "ics (the paper's; default) or complete (every move caged under the complete criterion: longer "
+                 "moves, slower planning; the plan names its criterion for `ics certify`)")
+      ->check(CLI::IsMember({"ics", "complete"}));
   pn->add_flag("--force", o->force, "replace an existing plan file and pictures");
   pn->add_flag("--json", o->json, "print one JSON object");
   pn->add_flag("--no-certify", o->no_certify, "skip the exact certification of the plan before it is written");
@@ -373,7 +382,7 @@ void add_planner_commands(CLI::App& app, std::function<int()>& action) {
   pn->callback([o, &action] {
     action = [o] {
       return run_plan(o->scene, o->goal, o->out, o->svg_dir, o->method, o->force, o->json, !o->no_certify, o->max_moves,
-                      o->slack);
+                      o->slack, o->criterion);
     };
   });
 

@@ -97,14 +97,50 @@ std::vector<Interval> merged(std::vector<Interval> v) {
 }
 }  // namespace
 
-CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const CompleteMotionOptions& options) {
+bool ReachableSet::contains(double theta) const {
+  for (const auto& I : intervals) {
+    const double t = I[0] + std::fmod(std::fmod(theta - I[0], 2 * M_PI) + 2 * M_PI, 2 * M_PI);
+    if (t <= I[1]) return true;
+  }
+  return false;
+}
+
+namespace {
+/// The walk of section 4 from the reachable intervals `reach`.
+void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interval> reach,
+                 const CompleteMotionOptions& options, CompleteMaxIcs& out);
+
+const char* motion_input_error(const Scene& scene, int k, const Vec2& dir) {
+  if (k < 0 || k > 2) return "disc must be 0, 1 or 2";
+  if (!std::isfinite(dir.x()) || !std::isfinite(dir.y()) || dir.norm() == 0) return "direction must be finite and non-zero";
+  if (validate_polygon(scene.polygon)) return "polygon: not a valid convex polygon";
+  return nullptr;
+}
+}  // namespace
+
+CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const ReachableSet& from,
+                                const CompleteMotionOptions& options) {
   CompleteMaxIcs out;
-  if (k < 0 || k > 2) {
-    out.message = "disc must be 0, 1 or 2";
+  if (const char* e = motion_input_error(scene, k, dir)) {
+    out.message = e;
     return out;
   }
-  if (!std::isfinite(dir.x()) || !std::isfinite(dir.y()) || dir.norm() == 0) {
-    out.message = "direction must be finite and non-zero";
+  if (from.intervals.empty()) {
+    out.status = MaxIcsStatus::NotCaged;
+    out.message = "not caged at the start (complete criterion): no reachable orientation";
+    return out;
+  }
+  std::vector<Interval> reach;
+  for (const auto& I : from.intervals) reach.push_back({I[0], I[1]});
+  out.status = MaxIcsStatus::Ok;
+  walk_motion(scene, k, dir, reach, options, out);
+  return out;
+}
+
+CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const CompleteMotionOptions& options) {
+  CompleteMaxIcs out;
+  if (const char* e = motion_input_error(scene, k, dir)) {
+    out.message = e;
     return out;
   }
   out.start = caged(scene, options.cage);
@@ -121,13 +157,26 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
       return out;
     case CompleteStatus::Caged: break;
   }
+  std::vector<Interval> reach{{out.start.lo, out.start.hi}};
+  if (out.start.whole_circle) reach = {{scene.object_pose.theta - M_PI, scene.object_pose.theta + M_PI}};
+  out.status = MaxIcsStatus::Ok;
+  walk_motion(scene, k, dir, reach, options, out);
+  return out;
+}
+
+namespace {
+void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interval> reach,
+                 const CompleteMotionOptions& options, CompleteMaxIcs& out) {
   const Vec2 v = dir.normalized();
   const double d = kernel::diameter(scene.polygon);
   const double tol_travel = options.travel_tolerance * d, limit = options.max_travel * d;
   const double hole_tol = std::max(options.cage.contact_tolerance * d, scene_rounding(scene));
   const double two_pi = 2 * M_PI;
-  std::vector<Interval> reach{{out.start.lo, out.start.hi}};
-  if (out.start.whole_circle) reach = {{scene.object_pose.theta - M_PI, scene.object_pose.theta + M_PI}};
+  const double record = options.record_at > 0 ? std::min(options.record_at * d, limit) : -1.0;
+  auto record_reach = [&] {
+    out.reach.intervals.clear();
+    for (const Interval& I : reach) out.reach.intervals.push_back({I.lo, I.hi});
+  };
   double s = 0, step = 0.05 * d;
   Scene moved = scene;
   auto slices_at = [&](double travel) {
@@ -136,15 +185,18 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
   };
   Walk last_fail;
   bool vanished = false;
-  out.status = MaxIcsStatus::Ok;
   while (true) {
     if (s >= limit) {
+      if (record == limit) record_reach();
       out.max_ics = limit;
       out.event.kind = CompleteMotionEvent::Kind::Limit;
       out.message = "still caged after the largest travel searched";
-      return out;
+      return;
     }
-    const double D = std::min(step, limit - s);
+    if (s == record) record_reach();
+    // Steps land exactly on the recording travel and on the limit.
+    const double stop = s < record ? record : limit;
+    const double D = std::min(step, stop - s);
     const double eta = 0.05 * D;
     const CompleteSlices sl = slices_at(s);
     // Extend each reachable interval to where the jam margin is below -D, checking every pair
@@ -200,7 +252,7 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
         ok = false;
         vanished = true;
       } else {
-        s += D;
+        s = D == stop - s ? stop : s + D;
         reach = merged(holes);
         ++out.steps;
         step = 2 * D;
@@ -226,7 +278,7 @@ CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, cons
                                                     : "the object passes between discs ") +
                   std::to_string(out.event.i) + " and " + std::to_string(out.event.j);
   }
-  return out;
 }
+}  // namespace
 
 }  // namespace ics::kernel

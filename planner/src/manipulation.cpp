@@ -70,8 +70,8 @@ void record_poses_inside(Plan& plan, double tol, double slack) {
 }
 
 /// Re-checks every step with the kernel (the check behind `ics certify --fp`).
-bool verify(const Plan& plan, std::string* why, double tol) {
-  const FpPlanCheck c = check_plan_fp(plan, tol);
+bool verify(const Plan& plan, std::string* why, double tol, k::Criterion criterion) {
+  const FpPlanCheck c = check_plan_fp(plan, tol, criterion);
   const int i = c.first_failure();
   if (!c.start_caged) *why = "the plan does not start caged";
   if (i < 0) return c.start_caged;
@@ -384,6 +384,11 @@ PlanResult plan_manipulation(const Scene& scene, const Pose& goal, const Options
     res.message = "max_moves: must be at least 1";
     return res;
   }
+  res.criterion = o.criterion;
+  if (o.criterion == k::Criterion::Complete && o.method != Method::Direct) {
+    res.message = "criterion: the complete criterion plans with the direct method only (the paper's method is built on the ICS)";
+    return res;
+  }
   std::string why;
   const auto frame = k::make_cage_frame(scene, &why);
   if (!frame) {
@@ -454,7 +459,7 @@ PlanResult plan_manipulation(const Scene& scene, const Pose& goal, const Options
   res.final_pose = st.object_pose;
   path_statistics(res, start_pose, goal);
   record_poses_inside(res.plan, tol, slack);
-  if (!verify(res.plan, &why, tol)) {
+  if (!verify(res.plan, &why, tol, o.criterion)) {
     res.status = Status::Degenerate;
     res.message = why;
     return res;
@@ -505,6 +510,7 @@ io::PlanSpec to_plan_spec(const PlanResult& r, const io::SceneSpec& scene) {
   const PlanFrame& pf = *r.frame;
   io::PlanSpec p;
   p.scene = scene;
+  if (r.criterion == k::Criterion::Complete) p.criterion = "complete";
   if (!scene.discs) {
     std::array<io::Point, 3> d;
     for (int i = 0; i < 3; ++i) d[i] = pf.to_world(r.plan.start.discs[i]);

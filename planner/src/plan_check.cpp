@@ -2,6 +2,7 @@
 #include "ics/planner/plan_check.hpp"
 
 #include "ics/kernel/cage.hpp"
+#include "ics/planner/complete_moves.hpp"
 #include "ics/planner/moves.hpp"
 
 namespace ics::planner {
@@ -13,7 +14,48 @@ int FpPlanCheck::first_failure() const {
   return -1;
 }
 
-FpPlanCheck check_plan_fp(const Plan& plan, double tol) {
+namespace {
+FpPlanCheck check_plan_complete(const Plan& plan, double tol) {
+  FpPlanCheck out;
+  const Scene& s = plan.start;
+  Options o;
+  o.overlap_tolerance = tol / k::diameter(s.polygon);
+  std::array<Vec2, 3> q = s.discs;
+  std::optional<k::ReachableSet> reach;
+  bool caged_seen = false;
+  Pose pose = s.object_pose;
+  for (const Step& st : plan.steps) {
+    FpStepCheck c;
+    c.length = (st.to - q[st.disc]).norm();
+    if (st.approach) {
+      c.caged = k::segment_polygon_clearance(s.polygon, s.object_pose, q[st.disc], st.to) > s.disc_radius;
+    } else {
+      if (!caged_seen) {
+        caged_seen = true;
+        reach = complete_reach(s, q, pose, o);
+        out.start_caged = reach.has_value();
+      } else if (!reach) {
+        reach = complete_reach(s, q, pose, o);
+      }
+      if (reach) {
+        const CompleteMoveCheck m = check_move_complete(s, q, *reach, st.disc, st.to, 0.0, o);
+        c.caged = m.caged;
+        c.allowed = m.caged ? c.length : m.allowed;
+        reach = m.caged ? std::optional<k::ReachableSet>(m.after) : std::nullopt;
+      } else {
+        c.caged = false;
+      }
+    }
+    q[st.disc] = st.to;
+    pose = st.object_pose;
+    out.steps.push_back(c);
+  }
+  return out;
+}
+}  // namespace
+
+FpPlanCheck check_plan_fp(const Plan& plan, double tol, k::Criterion criterion) {
+  if (criterion == k::Criterion::Complete) return check_plan_complete(plan, tol);
   FpPlanCheck out;
   const Scene& s = plan.start;
   const auto frame = k::make_cage_frame(s);
@@ -54,7 +96,8 @@ FpPlanCheck check_plan_fp(const io::PlanSpec& spec, double relative_tolerance) {
     if (w.object_pose) pose = {(*w.object_pose)[0].value, (*w.object_pose)[1].value, (*w.object_pose)[2].value};
     plan.steps.push_back({w.disc, Vec2(w.to[0].value, w.to[1].value), w.label, pose, w.approach});
   }
-  return check_plan_fp(plan, relative_tolerance * k::diameter(plan.start.polygon));
+  return check_plan_fp(plan, relative_tolerance * k::diameter(plan.start.polygon),
+                       spec.criterion == "complete" ? k::Criterion::Complete : k::Criterion::Ics);
 }
 
 }  // namespace ics::planner

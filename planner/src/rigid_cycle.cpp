@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ics/planner/complete_moves.hpp"
 #include "ics/planner/moves.hpp"
 
 namespace ics::planner {
@@ -18,42 +19,98 @@ std::array<Vec2, 3> grasp_positions(const Scene& s, const std::array<double, 3>&
 Pose rotated(const Pose& p, double angle) { return {p.x, p.y, p.theta + angle}; }
 Pose translated(const Pose& p, const Vec2& d) { return {p.x + d.x(), p.y + d.y(), p.theta}; }
 
+namespace {
+/// One planned move of a cycle.
+struct Planned {
+  int disc;
+  Vec2 target;
+  const char* verb;
+  bool closing;
+};
+
+/// The moves of a cycle of this shape, in order.
+std::vector<Planned> planned_moves(const k::CageFrame& f, const Scene& s, const std::array<double, 3>& at,
+                                   const Pose& to, const CycleShape& shape, const Options& o) {
+  const double slack = absolute_slack(s, o);
+  const std::array<Vec2, 3> final_q = grasp_positions(s, at, to);
+  auto outward = [&](int i) { return Vec2(-k::rotate(to.theta, f.line[i].n)); };
+  const auto& ord = shape.order;
+  if (shape.release > 0)
+    return {{ord[0], final_q[ord[0]] + shape.release * outward(ord[0]), "release", false},
+            {ord[1], final_q[ord[1]], "move", false},
+            {ord[2], final_q[ord[2]], "move", false},
+            {ord[0], final_q[ord[0]] + slack * outward(ord[0]), "close", true}};
+  return {{ord[0], final_q[ord[0]], "move", false},
+          {ord[1], final_q[ord[1]], "move", false},
+          {ord[2], final_q[ord[2]] + slack * outward(ord[2]), "close", true}};
+}
+
+void record(CycleMoves& out, const Planned& m, const Pose& from, const Pose& to, const char* what) {
+  // The expected pose: `from` until the cycle closes, then `to` (plan_manipulation moves any
+  // recorded pose on a cage's boundary inside it, once, after planning).
+  out.steps.push_back({m.disc, m.target, std::string(what) + ": " + m.verb + " disc " + std::to_string(m.disc),
+                       m.closing ? to : from, false});
+}
+
+/// The cycle checked with the ICS criterion, move by move from the configuration it starts in.
+CycleMoves ics_cycle(const k::CageFrame& f, const Scene& s, const std::array<Vec2, 3>& current, const Pose& from,
+                     const Pose& to, const std::vector<Planned>& moves, const char* what, const Options& o) {
+  CycleMoves out;
+  const double tol = absolute_tolerance(s, o);
+  std::array<Vec2, 3> q = current;
+  for (const Planned& p : moves) {
+    const k::Arc arc = k::feasible_arc(k::cage_family(f, q), 0.0, tol);
+    const double theta = arc.empty() ? from.theta : arc.centre;
+    const MoveCheck m = check_move(f, q, theta, p.disc, p.target, tol);
+    if (!m.caged) return out;
+    // Every move but a closing one keeps a relative margin below its MaxICS, so that rounding
+    // of the written numbers cannot decide the exact verdict.
+    const bool closes = p.closing && m.event.kind == k::CageEvent::Kind::Immobilized;
+    if (m.length > 0 && !closes && m.allowed < m.length * (1 + o.safety)) return out;
+    q[p.disc] = p.target;
+    record(out, p, from, to, what);
+  }
+  out.caged = true;
+  out.discs_after = q;
+  return out;
+}
+
+/// The cycle checked with the complete criterion: the object's reachable orientations carried
+/// from move to move, from its hole at `from`; the cycle must end with one interval around `to`.
+CycleMoves complete_cycle(const k::CageFrame& f, const Scene& s, const std::array<Vec2, 3>& current, const Pose& from, const Pose& to,
+                          const std::vector<Planned>& moves, const char* what, const Options& o) {
+  CycleMoves out;
+  std::optional<k::ReachableSet> reach = complete_reach(s, current, from, o);
+  if (!reach) return out;
+  // The cycle starts from an immobilizing grasp: its first move must release it (a positive ICS
+  // MaxICS). A move that pushes into the grasp squeezes the object (its hole vanishes at once),
+  // which the walk, stepping from a one-point interval, can step over.
+  if (!moves.empty()) {
+    const MoveCheck first = check_move(f, current, from.theta, moves[0].disc, moves[0].target, absolute_tolerance(s, o));
+    if (first.status != k::MaxIcsStatus::Ok || !(first.allowed > 0)) return out;
+  }
+  std::array<Vec2, 3> q = current;
+  for (const Planned& p : moves) {
+    const CompleteMoveCheck m = check_move_complete(s, q, *reach, p.disc, p.target, p.closing ? 0.0 : o.safety, o);
+    if (!m.caged) return out;
+    reach = m.after;
+    q[p.disc] = p.target;
+    record(out, p, from, to, what);
+  }
+  if (reach->intervals.size() != 1 || !reach->contains(to.theta)) return out;
+  out.caged = true;
+  out.discs_after = q;
+  return out;
+}
+}  // namespace
+
 CycleMoves cycle_moves(const k::CageFrame& f, const Scene& s, const std::array<double, 3>& at,
                        const std::array<Vec2, 3>& current, const Pose& from, const Pose& to, const CycleShape& shape,
                        const char* what, const Options& o) {
-  CycleMoves out;
-  const double tol = absolute_tolerance(s, o), slack = absolute_slack(s, o);
-  const std::array<Vec2, 3> final_q = grasp_positions(s, at, to);
-  auto outward = [&](int i) { return Vec2(-k::rotate(to.theta, f.line[i].n)); };
-  std::array<Vec2, 3> q = current;
-  auto move = [&](int disc, const Vec2& target, const std::string& verb, bool closing) {
-    const k::Arc arc = k::feasible_arc(k::cage_family(f, q), 0.0, tol);
-    const double theta = arc.empty() ? from.theta : arc.centre;
-    const MoveCheck m = check_move(f, q, theta, disc, target, tol);
-    if (!m.caged) return false;
-    // Every move but a closing one keeps a relative margin below its MaxICS, so that rounding
-    // of the written numbers cannot decide the exact verdict.
-    const bool closes = closing && m.event.kind == k::CageEvent::Kind::Immobilized;
-    if (m.length > 0 && !closes && m.allowed < m.length * (1 + o.safety)) return false;
-    q[disc] = target;
-    // The expected pose: `from` until the cycle closes, then `to` (plan_manipulation moves any
-    // recorded pose on a cage's boundary inside it, once, after planning).
-    const Pose recorded = closing ? to : from;
-    out.steps.push_back({disc, target, std::string(what) + ": " + verb + " disc " + std::to_string(disc), recorded, false});
-    return true;
-  };
-  const auto& ord = shape.order;
-  bool ok = true;
-  if (shape.release > 0) {
-    ok = move(ord[0], final_q[ord[0]] + shape.release * outward(ord[0]), "release", false) &&
-         move(ord[1], final_q[ord[1]], "move", false) && move(ord[2], final_q[ord[2]], "move", false) &&
-         move(ord[0], final_q[ord[0]] + slack * outward(ord[0]), "close", true);
-  } else {
-    ok = move(ord[0], final_q[ord[0]], "move", false) && move(ord[1], final_q[ord[1]], "move", false) &&
-         move(ord[2], final_q[ord[2]] + slack * outward(ord[2]), "close", true);
-  }
-  out.caged = ok;
-  out.discs_after = q;
+  const std::vector<Planned> moves = planned_moves(f, s, at, to, shape, o);
+  CycleMoves out = ics_cycle(f, s, current, from, to, moves, what, o);
+  // The ICS criterion is sufficient: the complete walk only where it fails.
+  if (!out.caged && o.criterion == k::Criterion::Complete) out = complete_cycle(f, s, current, from, to, moves, what, o);
   return out;
 }
 

@@ -177,6 +177,14 @@ struct CompleteMotionEvent {
 };
 const char* to_string(CompleteMotionEvent::Kind k);
 
+/// The orientation intervals the object may be in under a motion (COMPLETE.md section 4): the
+/// state a sequence of disc moves carries from one move to the next. Each interval is a hole's
+/// orientation range; splits are kept, so there may be several.
+struct ReachableSet {
+  std::vector<std::array<double, 2>> intervals;  ///< [lo, hi], increasing, disjoint, unwrapped
+  bool contains(double theta) const;             ///< modulo 2 pi
+};
+
 struct CompleteMaxIcs {
   MaxIcsStatus status = MaxIcsStatus::InvalidInput;
   std::string message;
@@ -185,6 +193,9 @@ struct CompleteMaxIcs {
   CompleteCage start;    ///< the complete test at the start
   int steps = 0;         ///< accepted motion steps
   int evaluations = 0;   ///< jam-margin evaluations
+  /// Where the object may be at the travel `CompleteMotionOptions::record_at` (when the motion is
+  /// caged that far; empty otherwise).
+  ReachableSet reach;
 };
 
 struct CompleteMotionOptions {
@@ -193,6 +204,9 @@ struct CompleteMotionOptions {
   double travel_tolerance = 1e-10;
   /// Relative to the diameter: the largest travel searched.
   double max_travel = 100.0;
+  /// Relative to the diameter: the travel at which CompleteMaxIcs::reach is recorded (a check of
+  /// one move: its length, with max_travel a little beyond it for a margin); <= 0: none.
+  double record_at = 0.0;
 };
 
 /// The largest travel of disc k along dir keeping the object caged under the complete
@@ -202,5 +216,9 @@ struct CompleteMotionOptions {
 /// -D, every pair margin exceeds D / 2 (each margin moves by at most D and D / 2 per unit of
 /// travel). Splits are kept; a merge is seen as the extension reaching an opening.
 CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const CompleteMotionOptions& options = {});
+/// The same from a reachable set (the object's pose in `scene` is not used; the set comes from a
+/// previous motion): for checking a sequence of moves.
+CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const ReachableSet& from,
+                                const CompleteMotionOptions& options = {});
 
 }  // namespace ics::kernel

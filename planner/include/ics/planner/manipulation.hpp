@@ -14,6 +14,7 @@ struct PlanResult {
   Status status = Status::InvalidInput;
   std::string message;
   Plan plan;
+  kernel::Criterion criterion = kernel::Criterion::Ics;  ///< the criterion every move was checked with
   bool captured = false;           ///< the plan starts with a capture
   CaptureReport capture;
   Grasp grasp;                     ///< the grasp used throughout

@@ -27,8 +27,13 @@ struct FpPlanCheck {
 /// nominal pose (a collision when it is at most r), caged steps by MaxICS from the configuration
 /// they start in, at the recorded orientation when it is on the feasible arc, else the arc's
 /// centre. `absolute_tolerance` is the kernel's overlap tolerance (a length).
-FpPlanCheck check_plan_fp(const Plan& plan, double absolute_tolerance);
-/// The same for a plan file, in its world doubles, with the tolerance relative to the diameter.
+/// With the complete criterion: the object's reachable orientations carried from step to step
+/// (from its hole at the start pose of the first caged step); a step that fails restarts the
+/// chain from the hole at the next recorded pose. `allowed` is how far the walk went.
+FpPlanCheck check_plan_fp(const Plan& plan, double absolute_tolerance,
+                          kernel::Criterion criterion = kernel::Criterion::Ics);
+/// The same for a plan file, in its world doubles, with the tolerance relative to the diameter
+/// (the criterion the file names, `ics` when it names none).
 FpPlanCheck check_plan_fp(const io::PlanSpec& plan, double relative_tolerance = kernel::kDefaultOverlapTolerance);
 
 }  // namespace ics::planner

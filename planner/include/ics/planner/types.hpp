@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ics/io/plan_io.hpp"
+#include "ics/kernel/complete.hpp"
 #include "ics/kernel/scene.hpp"
 
 namespace ics::planner {
@@ -32,6 +33,11 @@ const char* to_string(Method m);
 
 struct Options {
   Method method = Method::Direct;
+  /// Which criterion keeps every move caged: the paper's (ICS) or the complete one. Complete:
+  /// the direct method, each cycle checked with the ICS criterion first (it is sufficient) and
+  /// with the complete motion walk, carrying the reachable orientations from move to move, when
+  /// the ICS check fails.
+  kernel::Criterion criterion = kernel::Criterion::Ics;
   /// Closing moves stop this far (relative to the polygon's diameter) short of immobilization.
   double slack = 1e-9;
   /// Kernel overlap tolerance (relative to the diameter).

@@ -1,0 +1,31 @@
+// Disc moves checked with the complete criterion: the object's reachable orientations carried
+// from one move to the next (kernel::max_ics_complete from a reachable set).
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "ics/kernel/complete.hpp"
+#include "ics/planner/types.hpp"
+
+namespace ics::planner {
+
+/// Where the object may be, under the complete criterion, with the discs at `discs` and the
+/// object at `pose` (its hole's orientation interval); nothing when that is not a cage.
+std::optional<kernel::ReachableSet> complete_reach(const Scene& scene, const std::array<Vec2, 3>& discs,
+                                                   const Pose& pose, const Options& options);
+
+struct CompleteMoveCheck {
+  bool caged = false;            ///< caged over the whole move (and `margin` past it)
+  double allowed = 0.0;          ///< how far the walk went (the complete MaxICS when it stopped short)
+  kernel::ReachableSet after;    ///< where the object may be at the end of the move
+  kernel::CompleteMotionEvent event;
+};
+
+/// Moving disc k straight from discs[k] to `to` with the object anywhere in `reach`: caged the
+/// whole way and `margin` (relative to the move's length) beyond it.
+CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2, 3>& discs,
+                                      const kernel::ReachableSet& reach, int k, const Vec2& to, double margin,
+                                      const Options& options);
+
+}  // namespace ics::planner
