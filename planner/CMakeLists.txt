@@ -9,4 +9,6 @@ add_library(ics::planner ALIAS ics_planner)
 target_include_directories(ics_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:include>)
 set_target_properties(ics_planner PROPERTIES EXPORT_NAME planner)
-target_link_libraries(ics_planner PUBLIC ics::kernel ics::io PRIVATE ${GMPXX_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY})
+find_package(Threads REQUIRED)
+target_link_libraries(ics_planner PUBLIC ics::kernel ics::io PRIVATE ${GMPXX_LIBRARY} ${MPFR_LIBRARY} ${GMP_LIBRARY}
+                      Threads::Threads)

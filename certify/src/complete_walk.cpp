@@ -135,6 +135,21 @@ class Prover {
     return s;
   }
 
+  /// Where to look for the hole in a slab (floating point: a proposal): its middle when the hole
+  /// is there, else the orientation of the largest jam margin on a grid over the slab (the hole
+  /// moves inside a slab as the discs move: after a rotation cycle it is far from the middle).
+  double hole_reference(const k::Scene& sc, const Slab& slab) const {
+    const k::CompleteSlices sl(sc);
+    if (slab.whole || sl.jam_margin(slab.mid) > 0) return slab.mid;
+    double best = -INFINITY, at = slab.mid;
+    for (int i = 1; i < 256; ++i) {
+      const double th = slab.a + (slab.b - slab.a) * i / 256;
+      const double j = sl.jam_margin(th);
+      if (j > best) best = j, at = th;
+    }
+    return at;
+  }
+
   /// A common point of the C-obstacles at theta (world position of the vertex mean).
   DPoint jam_point(const k::Scene& sc, double theta) const {
     const k::CompleteSlices sl(sc);
@@ -297,7 +312,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
     }
     if (!fresh) {
       // A new slab where the proof stopped; the jam must hold between the old ends and the new.
-      const std::optional<Slab> g = pr.guess(pr.scene_at(m, s), slab.mid);
+      const std::optional<Slab> g = pr.guess(pr.scene_at(m, s), pr.hole_reference(pr.scene_at(m, s), slab));
       if (g) {
         // An end that moves outwards keeps the old slab inside the new one (a merge across a band
         // that vanished, say): nothing to show. An end that moves inwards needs the jam between.

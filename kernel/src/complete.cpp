@@ -128,14 +128,18 @@ double CompleteSlices::pair_lipschitz(int i, int j) const { return 0.5 * (discs_
 
 OffsetFit CompleteSlices::fit(double theta, const std::vector<int>& which, const FitHint* hint) const {
   OffsetSolver solver{poly_, normals_, offsets_, {}, diam_};
+  solver.points.reserve(which.size());
+  // R(-theta) once (the fit's callers evaluate it millions of times).
+  const double c = std::cos(theta), s = std::sin(theta);
+  auto turn_back = [&](const Vec2& v) { return Vec2(c * v.x() + s * v.y(), -s * v.x() + c * v.y()); };
   Vec2 mean = Vec2::Zero();
-  for (int i : which) solver.points.push_back(rotate(-theta, discs_[i])), mean += solver.points.back();
+  for (int i : which) solver.points.push_back(turn_back(discs_[i])), mean += solver.points.back();
   std::vector<complete_detail::Piece> basis;
   if (hint && hint->set)
     for (const FeatureContact& c : hint->basis)
       for (size_t k = 0; k < which.size(); ++k)
         if (which[k] == c.disc) basis.push_back({static_cast<int>(k), c.vertex, c.index});
-  OffsetFit f = solver.solve(hint && hint->set ? rotate(-theta, hint->tau) : Vec2(mean / static_cast<double>(which.size())),
+  OffsetFit f = solver.solve(hint && hint->set ? turn_back(hint->tau) : Vec2(mean / static_cast<double>(which.size())),
                              basis.empty() ? nullptr : &basis);
   for (auto& c : f.contacts) c.disc = which[c.disc];
   return f;

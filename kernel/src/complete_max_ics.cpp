@@ -171,6 +171,7 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
   const double d = kernel::diameter(scene.polygon);
   const double tol_travel = options.travel_tolerance * d, limit = options.max_travel * d;
   const double hole_tol = std::max(options.cage.contact_tolerance * d, scene_rounding(scene));
+  const double robust = options.hole_tolerance * d;
   const double two_pi = 2 * M_PI;
   const double record = options.record_at > 0 ? std::min(options.record_at * d, limit) : -1.0;
   auto record_reach = [&] {
@@ -229,9 +230,10 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
       // joins the intervals on its sides (conservative: the reachable set only grows). It was
       // 0.01 x the step, and a triangle's band 6.5e-4 deep at the first step (0.065) joined an
       // interval 1.6 rad away whose opening ended the walk at 0.113, below the ICS MaxICS 0.311;
-      // now 1e-4 x the step, and never below the contact tolerance.
+      // now 1e-4 x the step, never below the contact tolerance, and at least the hole tolerance.
       for (const Interval& E : merged(ext)) {
-        const auto h = holes_in(next, E.lo, E.hi, std::min(0.01 * D, std::max(hole_tol, 1e-4 * D)), &out.evaluations);
+        const auto h = holes_in(next, E.lo, E.hi, std::max(robust, std::min(0.01 * D, std::max(hole_tol, 1e-4 * D))),
+                                &out.evaluations);
         holes.insert(holes.end(), h.begin(), h.end());
       }
       // A hole of the extension that meets no reachable interval lies past a jam band the

@@ -43,8 +43,35 @@ double signed_distance_feature(const std::vector<Vec2>& polygon, const Vec2& p, 
 
 namespace complete_detail {
 
+// signed_distance_feature with the solver's unit normals and offsets (no square root per edge:
+// the offset fit's inner loop).
 double OffsetSolver::sd(const Vec2& x, bool* vertex, int* index) const {
-  return signed_distance_feature(poly, x, vertex, index);
+  const int n = static_cast<int>(poly.size());
+  double line_max = -INFINITY;
+  int line_arg = 0;
+  double best2 = INFINITY;
+  int best_e = 0;
+  double best_t = 0.5;
+  for (int e = 0; e < n; ++e) {
+    const double line = normals[e].dot(x) - offsets[e];  // > 0 outside the edge's line
+    if (line > line_max) line_max = line, line_arg = e;
+    if (line > 0) {
+      const Vec2& a = poly[e];
+      const Vec2 ab = poly[e + 1 == n ? 0 : e + 1] - a;
+      const double t = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double d2 = (a + t * ab - x).squaredNorm();
+      if (d2 < best2) best2 = d2, best_e = e, best_t = t;
+    }
+  }
+  if (line_max <= 0) {
+    if (vertex) *vertex = false;
+    if (index) *index = line_arg;
+    return line_max;
+  }
+  const bool at_vertex = best_t <= 0.0 || best_t >= 1.0;
+  if (vertex) *vertex = at_vertex;
+  if (index) *index = at_vertex ? (best_t <= 0.0 ? best_e : (best_e + 1) % n) : best_e;
+  return std::sqrt(best2);
 }
 
 double OffsetSolver::objective(const Vec2& u, double stop_above) const {

@@ -44,6 +44,7 @@ CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2,
   const double diam = k::diameter(s.polygon);
   k::CompleteMotionOptions m;
   m.cage = cage_options(o);
+  m.hole_tolerance = o.complete_jam_depth;
   m.record_at = length / diam;
   m.max_travel = length * (1 + std::max(0.0, margin)) / diam;
   // A check needs the event located only to 1e-6 of the move, not to 1e-10 of the diameter.

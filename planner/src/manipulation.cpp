@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <thread>
 
 #include "ics/kernel/cage.hpp"
 #include "ics/planner/plan_check.hpp"
@@ -107,13 +108,28 @@ TranslationSurvey survey_translations(const k::CageFrame& f, const Scene& st, co
   const double diam = k::diameter(st.polygon);
   const Pose p = st.object_pose;
   const double a0 = std::atan2(first.y(), first.x());
-  for (int j = 0; j < 24; ++j) {
+  auto survey = [&](int j) {
     const Vec2 u(std::cos(a0 + kPi * j / 12), std::sin(a0 + kPi * j / 12));
     sv.dir[j] = u;
     const CycleChoice c = best_cycle(f, st, at, st.discs, p, [&](double l) { return translated(p, 2 * diam * l * u); },
                                      1.0, "translate", o);
     sv.step[j] = c.found ? 2 * diam * c.lambda : 0.0;
+  };
+  // The directions are independent: under the complete criterion (seconds each) they run in
+  // parallel, each worker taking every n-th one (the result does not depend on the threads).
+  const int workers = o.criterion == k::Criterion::Complete
+                          ? std::clamp(o.threads > 0 ? o.threads : static_cast<int>(std::thread::hardware_concurrency()), 1, 24)
+                          : 1;
+  if (workers == 1) {
+    for (int j = 0; j < 24; ++j) survey(j);
+    return sv;
   }
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&, w] {
+      for (int j = w; j < 24; j += workers) survey(j);
+    });
+  for (std::thread& t : pool) t.join();
   return sv;
 }
 
@@ -434,7 +450,8 @@ PlanResult plan_manipulation(const Scene& scene, const Pose& goal, const Options
   double r_max = 0;
   if (o.method == Method::Direct) {
     const Vec2 d(goal.x - st.object_pose.x, goal.y - st.object_pose.y);
-    survey = survey_translations(*frame, st, at, d.norm() > 0 ? d : Vec2(1, 0), o);
+    // The survey serves the translation legs only: a goal at the object's position needs none.
+    if (d.norm() > 1e-12 * k::diameter(st.polygon)) survey = survey_translations(*frame, st, at, d, o);
     r_max = rotation_per_cycle(*frame, st, at, o);
     lower_bound(survey, r_max, st, goal, static_cast<int>(res.plan.steps.size()), res);
     if (res.lower_bound_moves > o.max_moves) {

@@ -82,12 +82,14 @@ CycleMoves complete_cycle(const k::CageFrame& f, const Scene& s, const std::arra
   CycleMoves out;
   std::optional<k::ReachableSet> reach = complete_reach(s, current, from, o);
   if (!reach) return out;
-  // The cycle starts from an immobilizing grasp: its first move must release it (a positive ICS
-  // MaxICS). A move that pushes into the grasp squeezes the object (its hole vanishes at once),
-  // which the walk, stepping from a one-point interval, can step over.
+  // The cycle starts from an immobilizing grasp: its first move must release it, by the ICS
+  // criterion for at least 1e-3 of the diameter (or the whole move). A move that slides along an
+  // edge and pushes into the grasp by a little squeezes the object (its hole vanishes) and lets
+  // it out again further on; the walk takes a squeeze shallower than its hole tolerance for room.
   if (!moves.empty()) {
     const MoveCheck first = check_move(f, current, from.theta, moves[0].disc, moves[0].target, absolute_tolerance(s, o));
-    if (first.status != k::MaxIcsStatus::Ok || !(first.allowed > 0)) return out;
+    if (first.status != k::MaxIcsStatus::Ok || first.allowed < std::min(first.length, 1e-3 * k::diameter(s.polygon)))
+      return out;
   }
   std::array<Vec2, 3> q = current;
   for (const Planned& p : moves) {

@@ -85,7 +85,12 @@ json.dump(s, open(sys.argv[3], \"w\")); json.dump(w[\"path\"], open(sys.argv[4],
 # --exact-only: every box in MPFI (no Interval_nt filter first): the same verdict.
 "$ics" certify "$tmp/r10.json" --criterion complete --exact-only --json > "$tmp/r10-mpfi.json"; st=$?
 ok '[ $st -eq 0 ] && grep -q "\"decided_by\": \"exact\"" "$tmp/r10-mpfi.json"'
-"$ics" certify "$tmp/r10.json" --criterion complete --fp > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
+# --fp with the complete criterion: the kernel's walk, the reachable orientations carried from step
+# to step; it agrees with the exact verdicts on both sides of the complete MaxICS.
+"$ics" certify "$tmp/r10.json" --criterion complete --fp > "$tmp/r10-fp.txt"; st=$?
+ok '[ $st -eq 0 ] && grep -q "floating point disagrees with exact on 0 step" "$tmp/r10-fp.txt"'
+"$ics" certify "$tmp/past.json" --criterion complete --fp > "$tmp/past-fp.txt"; st=$?
+ok '[ $st -eq 1 ] && grep -q "floating point: refuted" "$tmp/past-fp.txt" && grep -q "disagrees with exact on 0 step" "$tmp/past-fp.txt"'
 "$ics" certify "$tmp/r10.json" --criterion strict > /dev/null 2>&1; st=$?; ok '[ $st -eq 2 ]'
 "$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion nonsense > /dev/null 2>&1; st=$?
 ok '[ $st -eq 2 ]'

@@ -204,6 +204,11 @@ struct CompleteMotionOptions {
   double travel_tolerance = 1e-10;
   /// Relative to the diameter: the largest travel searched.
   double max_travel = 100.0;
+  /// Relative to the diameter: a jam margin above minus this counts as hole when the walk scans
+  /// for holes, so a jam band shallower than this joins the intervals on its sides (conservative:
+  /// the object is taken to pass it). The walk uses at least the contact tolerance; a planner
+  /// sets more so that none of its cages rests on a band its certificates cannot resolve.
+  double hole_tolerance = 0.0;
   /// Relative to the diameter: the travel at which CompleteMaxIcs::reach is recorded (a check of
   /// one move: its length, with max_travel a little beyond it for a margin); <= 0: none.
   double record_at = 0.0;

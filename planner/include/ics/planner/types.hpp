@@ -38,6 +38,13 @@ struct Options {
   /// with the complete motion walk, carrying the reachable orientations from move to move, when
   /// the ICS check fails.
   kernel::Criterion criterion = kernel::Criterion::Ics;
+  /// Complete criterion: jam bands shallower than this (relative to the diameter) count as open,
+  /// so that no planned cage rests on one (the exact certificates resolve about 1e-9; a cage
+  /// whose end is a jam 1e-9 deep is one they cannot prove).
+  double complete_jam_depth = 1e-6;
+  /// Complete criterion: the survey of translation cycles runs on this many threads (0: one per
+  /// core of the machine).
+  int threads = 0;
   /// Closing moves stop this far (relative to the polygon's diameter) short of immobilization.
   double slack = 1e-9;
   /// Kernel overlap tolerance (relative to the diameter).
