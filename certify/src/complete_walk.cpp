@@ -150,6 +150,36 @@ class Prover {
     return at;
   }
 
+  /// The orientation of the largest jam margin in the slab (a grid of 256, and w itself):
+  /// where the hole is deepest (floating point: a proposal).
+  double witness_in(const k::Scene& sc, const Slab& slab, double w) const {
+    const k::CompleteSlices sl(sc);
+    // Candidates: the kernel's hole around w, and the largest margin on a grid of the slab; the
+    // best refined by golden section within its neighbourhood (near a closing move's end the hole
+    // is a flat region of margins ~1e-9, and only its deepest point has a provable margin).
+    double at = w, best = sl.jam_margin(w), half = 1e-3;
+    if (const k::CompleteCage h = k::hole_interval(sc, w); h.caged() && !h.whole_circle) {
+      const double mid = 0.5 * (h.lo + h.hi), v = sl.jam_margin(mid);
+      if (v > best) best = v, at = mid;
+      half = std::max(0.5 * (h.hi - h.lo), 1e-9);
+    }
+    const double a = slab.whole ? w - M_PI : slab.a, b = slab.whole ? w + M_PI : slab.b;
+    for (int i = 1; i < 256; ++i) {
+      const double th = a + (b - a) * i / 256;
+      const double v = sl.jam_margin(th);
+      if (v > best) best = v, at = th, half = (b - a) / 256;
+    }
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    double lo = at - half, hi = at + half, c = hi - g * (hi - lo), d = lo + g * (hi - lo);
+    double fc = sl.jam_margin(c), fd = sl.jam_margin(d);
+    for (int it = 0; it < 80 && hi - lo > 1e-15; ++it) {
+      if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = sl.jam_margin(c);
+      else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = sl.jam_margin(d);
+    }
+    const double refined = 0.5 * (lo + hi);
+    return sl.jam_margin(refined) > best ? refined : at;
+  }
+
   /// A common point of the C-obstacles at theta (world position of the vertex mean).
   DPoint jam_point(const k::Scene& sc, double theta) const {
     const k::CompleteSlices sl(sc);
@@ -258,6 +288,30 @@ class Prover {
     return no_triple_on(m, a, tm, s, depth + 1) && no_triple_on(m, tm, b, s, depth + 1);
   }
 
+  /// The object's component is not empty on [s0, s1]: the hole at the witness orientation w
+  /// exists for all s there (a no-common-point certificate is affine in s, so a box over the
+  /// s-range proves it throughout). Where the hole has moved off w, a new witness where the
+  /// jam margin is largest at s1 (floating point: a proposal), linked to w by the hole on the arc
+  /// between them at s0 (one component). Without this a move that squeezes the object (its hole
+  /// shrinks to nothing: a disc would have to pass through it) has jammed slab ends and meeting
+  /// pairs, and would pass.
+  bool hole_persists(const Motion& m, const Slab& slab, double& w, double s0, double s1) {
+    if (!slab.whole) {
+      // The witness as an orientation of the slab (it never leaves the object's component).
+      while (w < slab.a) w += 2 * M_PI;
+      while (w > slab.b) w -= 2 * M_PI;
+      if (w < slab.a) return false;
+    }
+    if (hole_on(m, w, w, s0, s1)) return true;
+    const double w2 = witness_in(scene_at(m, s1), slab, w);
+    if (w2 == w) return false;
+    const double lo = std::min(w, w2), hi = std::max(w, w2);
+    if (!over_arc(lo, hi, [&](double a, double b) { return hole_on(m, a, b, s0, s0); })) return false;
+    if (!hole_on(m, w2, w2, s0, s1)) return false;
+    w = w2;
+    return true;
+  }
+
   /// (J) and (M) for the slab on [s0, s1].
   /// With every pair meeting at every orientation, a hole never touches the outside (both are
   /// open in the free space): no jams are needed.
@@ -296,15 +350,19 @@ Witness unproven(const std::string& why, double s) {
   return w;
 }
 
-/// Certifies one step from the slab it starts in; on success `slab` is where it ends.
+/// Certifies one step from the slab it starts in; on success `slab` is where it ends and the
+/// object's component was never empty.
 /// On failure *s_fail is where no piece could be proven.
-bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
+/// `witness`: an orientation where the object's hole is (carried from step to step). Below
+/// `s_free` the component's non-emptiness is not proven (an immobilizing start: the hole is the
+/// object's pose itself at s = 0, where no strict certificate exists).
+bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double* s_fail, double s_free = 0) {
   pr.new_budget();
   double s = 0, len = 1;
   bool fresh = false;
   while (s < 1) {
     const double s1 = std::min(1.0, s + len);
-    if (pr.piece(m, slab, s, s1)) {
+    if (pr.piece(m, slab, s, s1) && (s1 <= s_free || pr.hole_persists(m, slab, witness, std::max(s, s_free), s1))) {
       s = s1;
       len = std::min(1.0, 2 * len);
       fresh = false;
@@ -334,6 +392,26 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double* s_fail) {
     }
   }
   return true;
+}
+
+/// The first caged step from an immobilizing start: the object's hole is a point at s = 0 (its
+/// pose, touching all three discs), where no strict certificate exists; when the step cannot be
+/// proven from s = 0, the hole is proven non-empty from s = 1e-9 (then 1e-6) on, and `note` says so.
+bool prove_first_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double theta0, double* s_fail,
+                      std::string* note) {
+  const Slab start = slab;
+  if (prove_step(pr, m, slab, witness, s_fail)) return true;
+  if (*s_fail > 0) return false;
+  for (double s_free : {1e-9, 1e-6}) {
+    slab = start;
+    witness = theta0;
+    if (prove_step(pr, m, slab, witness, s_fail, s_free)) {
+      *note = std::string("an immobilizing start: the object's hole is proven non-empty from s = ") +
+              (s_free < 1e-8 ? "1e-9" : "1e-6") + " of the first caged step on";
+      return true;
+    }
+  }
+  return false;
 }
 
 constexpr double kRefEps = 1e-9;  ///< half-width of the orientation box around a reference
@@ -512,6 +590,9 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
   // refutation in a later step follows from the object's hole at the start.
   std::vector<Motion> done;
   std::vector<double> mids;
+  // Where the object's hole is: at the start its own orientation (it is there, enclosed).
+  double witness = theta0;
+  const bool immobilizing_start = at_start.caged() && at_start.hi - at_start.lo < 1e-6;
   for (size_t i = first; i < plan.steps.size(); ++i) {
     const auto& st = plan.steps[i];
     StepReport sr;
@@ -528,7 +609,12 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     } else {
       double s_fail = 0;
       const double mid = slab->mid;
-      if (prove_step(pr, m, *slab, &s_fail)) {
+      std::string note;
+      const bool ok = done.empty() && immobilizing_start
+                          ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note)
+                          : prove_step(pr, m, *slab, witness, &s_fail);
+      if (!note.empty()) rep.note += (rep.note.empty() ? "" : "; ") + note;
+      if (ok) {
         sr.verdict = Verdict::Certified;
         done.push_back(m);
         mids.push_back(mid);
@@ -584,6 +670,7 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
   const double theta0 = scene.object_pose[2].value;
   Prover pr(scene, f);
   const double t_guess = fp.max_ics / norm;  // travel in units of |(dx, dy)|
+  const bool immobilizing = fp.start.caged() && fp.start.hi - fp.start.lo < 1e-6;
   for (double delta : {1e-9, 1e-7, 1e-5, 1e-3}) {
     Motion lo, hi;
     lo.q = hi.q = q;
@@ -594,9 +681,13 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     std::optional<Slab> slab = prove_start(pr, q, pose, theta0);
     if (!slab) throw io::InputError("discs", "the start could not be proven caged under the complete criterion");
     Slab s_hi = *slab;
-    double s_fail = 0;
-    if (!prove_step(pr, lo, *slab, &s_fail)) continue;
-    if (prove_step(pr, hi, s_hi, &s_fail)) continue;
+    double s_fail = 0, w_lo = theta0, w_hi = theta0;
+    std::string note;
+    auto first_step = [&](const Motion& mm, Slab& sl, double& w) {
+      return immobilizing ? prove_first_step(pr, mm, sl, w, theta0, &s_fail, &note) : prove_step(pr, mm, sl, w, &s_fail);
+    };
+    if (!first_step(lo, *slab, w_lo)) continue;
+    if (first_step(hi, s_hi, w_hi)) continue;
     const std::optional<Witness> w = refute(pr, hi, theta0, s_fail, nullptr, false, [&](double s_star) {
       return start_hole(pr, hi, pose, theta0, s_star) ? std::optional<std::string>("") : std::nullopt;
     });

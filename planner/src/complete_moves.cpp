@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace ics::planner {
 namespace k = ics::kernel;
@@ -27,6 +28,38 @@ std::optional<k::ReachableSet> complete_reach(const Scene& scene, const std::arr
   else r.intervals.push_back({c.lo, c.hi});
   return r;
 }
+
+namespace {
+/// Whether the object's hole, followed from orientation theta, shrinks to nothing somewhere
+/// along the move (sampled at 128 fractions; at each, the largest jam margin within 0.05 rad of
+/// where the hole was): a closing move that pushes on after the object is held. The walk does not
+/// see a squeeze shallower than its merge tolerance, nor one it steps over.
+bool squeezes(const Scene& s, int disc, const Vec2& to, double theta, double tol, double pinch) {
+  Scene at = s;
+  const Vec2 from = s.discs[disc];
+  // 128 even fractions, and 1 - 2^-j towards the end, where a closing move's hole is smallest.
+  std::vector<double> fractions;
+  for (int i = 1; i <= 128; ++i) fractions.push_back(i / 128.0);
+  for (int j = 8; j <= 30; ++j) fractions.push_back(1 - std::ldexp(1.0, -j));
+  std::sort(fractions.begin(), fractions.end());
+  for (double f : fractions) {
+    at.discs[disc] = from + f * (to - from);
+    const k::CompleteSlices sl(at);
+    const double g = (std::sqrt(5.0) - 1) / 2;
+    double lo = theta - 0.05, hi = theta + 0.05, c = hi - g * (hi - lo), d = lo + g * (hi - lo);
+    double fc = sl.jam_margin(c), fd = sl.jam_margin(d);
+    for (int it = 0; it < 50; ++it) {
+      if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = sl.jam_margin(c);
+      else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = sl.jam_margin(d);
+    }
+    theta = 0.5 * (lo + hi);
+    // Before the end, a hole thinner than `pinch` is a near-immobilization on the way (the disc
+    // pushes on through it): the exact certificates cannot show the object has room there.
+    if (sl.jam_margin(theta) < (f < 1 ? pinch : -tol)) return true;
+  }
+  return false;
+}
+}  // namespace
 
 CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2, 3>& discs,
                                       const k::ReachableSet& reach, int disc, const Vec2& to, double margin,
@@ -54,6 +87,15 @@ CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2,
   out.event = r.event;
   out.caged = r.status == k::MaxIcsStatus::Ok && r.event.kind == k::CompleteMotionEvent::Kind::Limit &&
               !r.reach.intervals.empty();
+  if (out.caged && margin == 0.0 && r.reach.intervals.size() == 1) {
+    // A closing move (no margin asked for): the hole must not vanish on the way.
+    const double tol = std::max(o.overlap_tolerance * diam, k::scene_rounding(s));
+    const double pinch = 0.05 * o.slack * diam;
+    if (squeezes(s, disc, to, 0.5 * (reach.intervals[0][0] + reach.intervals[0][1]), tol, pinch)) {
+      out.caged = false;
+      out.event.kind = k::CompleteMotionEvent::Kind::Vanishes;
+    }
+  }
   if (out.caged) out.after = r.reach;
   return out;
 }

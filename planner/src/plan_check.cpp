@@ -20,6 +20,7 @@ FpPlanCheck check_plan_complete(const Plan& plan, double tol) {
   const Scene& s = plan.start;
   Options o;
   o.overlap_tolerance = tol / k::diameter(s.polygon);
+  o.complete_jam_depth = 0.0;  // the criterion itself, not the planner's robustness
   std::array<Vec2, 3> q = s.discs;
   std::optional<k::ReachableSet> reach;
   bool caged_seen = false;

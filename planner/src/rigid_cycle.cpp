@@ -92,8 +92,14 @@ CycleMoves complete_cycle(const k::CageFrame& f, const Scene& s, const std::arra
       return out;
   }
   std::array<Vec2, 3> q = current;
+  // A closing move ends with a hole of the slack's size: bands of the planned jam depth would be
+  // taken for room (a squeeze of the object before the move's end), so it is checked with the
+  // contact tolerance only.
+  Options closing = o;
+  closing.complete_jam_depth = 0.0;
   for (const Planned& p : moves) {
-    const CompleteMoveCheck m = check_move_complete(s, q, *reach, p.disc, p.target, p.closing ? 0.0 : o.safety, o);
+    const CompleteMoveCheck m =
+        check_move_complete(s, q, *reach, p.disc, p.target, p.closing ? 0.0 : o.safety, p.closing ? closing : o);
     if (!m.caged) return out;
     reach = m.after;
     q[p.disc] = p.target;

@@ -10,6 +10,7 @@
 #include "ics/io/plan_io.hpp"
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/max_ics.hpp"
+#include "ics/planner/complete_moves.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "oracle.hpp"
 #include "path_check.hpp"
@@ -319,4 +320,148 @@ TEST_CASE("complete certifier: an escape after certified steps is proven by foll
     const oracle::PathCheck pc = oracle::check_path(at, path, 1e-3);
     CHECK(pc.min_clearance > -1e-12);
   }
+}
+
+TEST_CASE("regression: after a rotation cycle the certifier looked for the hole at the slab's old middle",
+          "[certify][complete][regression]") {
+  // A plan of `ics plan --criterion complete` (pentagon, r = 0.1): a rotation cycle by -15 degrees
+  // (steps 0-2), then the first move of a translation cycle, past the paper's MaxICS (ICS refutes
+  // it). The slab carried from the start was [-0.42, 0.42] with its middle at 0; the hole, now
+  // around -0.26, grew past the slab's end, and the new slab was guessed around orientation 0,
+  // outside the hole: step 3 was `unproven`. The same step from a fresh start was certified.
+  const char* text = R"({"format": "ics-plan/1", "criterion": "complete", "scene": {
+    "polygon": [[0, 0], [2, 0], [2.5, 1.2], [1, 2], [-0.5, 1.1]], "disc_radius": 0.1, "object_pose": [0, 0, 0],
+    "discs": [["1.043523999999999912", "-0.10000000300166622"], ["1.79705882494196069", "1.68823529676617612"],
+              ["0.21968092291290288", "1.64842759514516191"]], "contact_edges": [0, 2, 3]},
+    "steps": [{"disc": 2, "to": ["0.44925820888097558", "1.82630870455766714"]},
+              {"disc": 0, "to": ["0.79250315241694482", "-0.07576894062962724"]},
+              {"disc": 1, "to": ["1.98319125276424137", "1.45650455215554509"]},
+              {"disc": 2, "to": [0.07350287118650002, "1.98330695693503414"]}]})";
+  const io::PlanSpec plan = io::parse_plan(io::parse_json(text));
+  certify::CertifyOptions ics;
+  ics.criterion = kernel::Criterion::Ics;
+  const certify::Report by_ics = certify::certify_plan(plan, ics);
+  REQUIRE(by_ics.steps.size() == 4);
+  CHECK(by_ics.steps[2].verdict == Verdict::Certified);
+  CHECK(by_ics.steps[3].verdict == Verdict::Refuted);  // past the paper's criterion
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.criterion == kernel::Criterion::Complete);
+  CHECK(rep.verdict == Verdict::Certified);
+}
+
+TEST_CASE("planner's complete move checks, reachable orientations carried, agree with the exact certifier",
+          "[certify][complete][planner]") {
+  // Two moves from random immobilizing grasps: one disc released halfway to its complete MaxICS,
+  // then another disc along a random direction to 0.8x and 1.2x of the complete MaxICS from where
+  // the object may be (the kernel's walk from the reachable set). The floating-point chain
+  // (planner::check_move_complete) and the exact certifier (box certificates only) decide the
+  // same, wherever the exact one proves either.
+  std::mt19937 rng(2026);
+  std::uniform_real_distribution<double> U(-1, 1);
+  int compared = 0, caged = 0, refuted = 0;
+  for (int trial = 0; compared < 8 && trial < 200; ++trial) {
+    kernel::Scene s;
+    s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 6);
+    s.object_pose = {U(rng), U(rng), 0.0};
+    const double r = trial % 2 ? 0.0 : 0.05;
+    if (!oracle::random_immobilizing_grasp(rng, s, r)) continue;
+    const int k = static_cast<int>(rng() % 3), j = (k + 1 + static_cast<int>(rng() % 2)) % 3;
+    const Vec2 out_k = -kernel::inward_normal(s.polygon, s.contact_edges[k]);
+    const Vec2 dir_k = kernel::rotate(0.6 * U(rng), out_k).normalized();
+    const Vec2 dir_j = kernel::rotate(M_PI * U(rng), Vec2(1, 0));
+    const io::SceneSpec spec = io::from_kernel(s);
+    const kernel::Scene ks = io::to_kernel(spec);
+    const kernel::CompleteMaxIcs m1 = kernel::max_ics_complete(ks, k, dir_k);
+    if (m1.status != kernel::MaxIcsStatus::Ok || m1.event.kind == kernel::CompleteMotionEvent::Kind::Limit) continue;
+    const io::PlanSpec first = one_step(spec, k, dir_k, 0.5 * m1.max_ics);
+    const Vec2 q1(first.steps[0].to[0].value, first.steps[0].to[1].value);
+    planner::Options po;
+    const auto reach0 = planner::complete_reach(ks, ks.discs, ks.object_pose, po);
+    REQUIRE(reach0);
+    const planner::CompleteMoveCheck c1 = planner::check_move_complete(ks, ks.discs, *reach0, k, q1, 0.0, po);
+    REQUIRE(c1.caged);
+    std::array<Vec2, 3> q = ks.discs;
+    q[k] = q1;
+    kernel::Scene after = ks;
+    after.discs = q;
+    const kernel::CompleteMaxIcs m2 = kernel::max_ics_complete(after, j, dir_j, c1.after);
+    if (m2.status != kernel::MaxIcsStatus::Ok || m2.event.kind == kernel::CompleteMotionEvent::Kind::Limit ||
+        m2.max_ics < 1e-3)
+      continue;
+    INFO("trial " << trial << ", n = " << s.polygon.size() << ", r = " << r << ", discs " << k << " then " << j
+                  << ", second MaxICS " << m2.max_ics);
+    ++compared;
+    for (double f : {0.8, 1.2}) {
+      io::PlanSpec two = first;
+      const Vec2 to = q[j] + f * m2.max_ics * dir_j;
+      char bx[64], by[64];
+      std::snprintf(bx, sizeof bx, "%.17g", to.x());
+      std::snprintf(by, sizeof by, "%.17g", to.y());
+      io::StepSpec st;
+      st.disc = j;
+      st.to = {io::Number{bx, std::stod(bx)}, io::Number{by, std::stod(by)}};
+      two.steps.push_back(st);
+      const Vec2 written(st.to[0].value, st.to[1].value);
+      const bool fp = planner::check_move_complete(ks, q, c1.after, j, written, 0.0, po).caged;
+      certify::CertifyOptions opt;
+      opt.criterion = kernel::Criterion::Complete;
+      opt.ics_first = false;
+      opt.escape_paths = false;
+      const certify::Report rep = certify::certify_plan(two, opt);
+      REQUIRE(rep.steps.size() == 2);
+      CHECK(rep.steps[0].verdict == Verdict::Certified);
+      INFO("at " << f << ": fp " << fp << ", exact " << certify::to_string(rep.steps[1].verdict));
+      CHECK(fp == (f < 1));
+      // Past the event the exact certifier never certifies: it proves the escape, or (where the
+      // object's hole shrinks to nothing, a squeeze) it cannot show the object has room.
+      if (f > 1) CHECK(rep.steps[1].verdict != Verdict::Certified);
+      if (rep.steps[1].verdict == Verdict::Certified) {
+        CHECK(fp);
+        ++caged;
+      } else if (rep.steps[1].witness && rep.steps[1].witness->kind == "escape") {
+        CHECK_FALSE(fp);
+        ++refuted;
+      }
+    }
+  }
+  CHECK(compared == 8);
+  CHECK(caged >= 6);    // most of the 0.8x moves proven caged exactly
+  CHECK(refuted >= 2);  // and escapes proven past openings (the rest of the events are squeezes)
+}
+
+TEST_CASE("regression: the complete certifier certified a move that squeezes the object", "[certify][complete][regression]") {
+  // A random hexagon held by three point discs; disc 2 released a little, then disc 0 pushed in
+  // 1.2 times as far as the object's hole lasts: the hole shrinks to nothing (a disc would have to
+  // pass through the object). Slab ends jammed and pairs meeting held all the way, and the step
+  // was certified; the object's component must also be shown non-empty at every instant.
+  const char* text = R"({"format": "ics-plan/1", "criterion": "complete", "scene": {"polygon": [
+    [-1.1516480590581226, 0.24218283083286885], [-0.43404802819234267, -1.0325474367450926],
+    [0.22462678514222495, -1.278994290525592], ["0.97255875485721965", "0.40347077751742921"],
+    [0.19013923628696927, 1.1730912009952585], ["-0.56514054395111324", "1.2360445581402231"]], "disc_radius": 0,
+    "object_pose": ["0.59195223399523877", "0.98335433925654625", 0],
+    "discs": [["1.3746134821110629", 1.5736162129659024], ["0.67502805905360608", 2.1653693872030733],
+              [0.24783799118689148, "-0.082842324706223991"]], "contact_edges": [3, 4, 1]},
+    "steps": [{"disc": 2, "to": [0.24668678309452494, "-0.085857419163514165"]},
+              {"disc": 0, "to": [1.3954942719233152, 1.5401152196194587]}]})";
+  const io::PlanSpec plan = io::parse_plan(io::parse_json(text));
+  const certify::Report rep = certify::certify_plan(plan);
+  REQUIRE(rep.steps.size() == 2);
+  CHECK(rep.steps[0].verdict == Verdict::Certified);
+  CHECK(rep.steps[1].verdict != Verdict::Certified);
+  // The floating-point walk (the kernel's, another method) from where the object may be after
+  // step 0: the hole vanishes at 1/1.2 of step 1.
+  const kernel::Scene ks = io::to_kernel(plan.scene);
+  planner::Options po;
+  const auto reach0 = planner::complete_reach(ks, ks.discs, ks.object_pose, po);
+  REQUIRE(reach0);
+  const Vec2 q2(plan.steps[0].to[0].value, plan.steps[0].to[1].value);
+  const planner::CompleteMoveCheck c0 = planner::check_move_complete(ks, ks.discs, *reach0, 2, q2, 0.0, po);
+  REQUIRE(c0.caged);
+  kernel::Scene after = ks;
+  after.discs[2] = q2;
+  const Vec2 to(plan.steps[1].to[0].value, plan.steps[1].to[1].value);
+  const double len = (to - after.discs[0]).norm();
+  const kernel::CompleteMaxIcs m = kernel::max_ics_complete(after, 0, (to - after.discs[0]) / len, c0.after);
+  CHECK(m.event.kind == kernel::CompleteMotionEvent::Kind::Vanishes);
+  CHECK(m.max_ics == Approx(len / 1.2).epsilon(1e-3));
 }
