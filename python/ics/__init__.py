@@ -130,9 +130,13 @@ def grasps(scene, top=5):
     return _as_scene(scene)._core.grasps(top)
 
 
-def plan(scene, goal, method="direct", max_moves=20000):
-    """Capture (from home positions), rotation and translation to `goal` = (x, y, theta)."""
-    return Plan(_as_scene(scene)._core.plan([_exact_text(g) for g in goal], method, max_moves))
+def plan(scene, goal, method="direct", max_moves=20000, criterion="ics"):
+    """Capture (from home positions), rotation and translation to `goal` = (x, y, theta).
+
+    criterion: "ics" (the paper's) or "complete" (every move caged under the complete criterion:
+    longer moves, planning in seconds to a minute; the plan names its criterion).
+    """
+    return Plan(_as_scene(scene)._core.plan([_exact_text(g) for g in goal], method, max_moves, criterion))
 
 
 def explain(source):

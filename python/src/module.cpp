@@ -200,12 +200,17 @@ py::list grasps(const PyScene& s, int top) {
   return out;
 }
 
-PyPlan plan(const PyScene& s, const std::vector<std::string>& goal, const std::string& method, int max_moves) {
+PyPlan plan(const PyScene& s, const std::vector<std::string>& goal, const std::string& method, int max_moves,
+            const std::string& criterion) {
   if (goal.size() != 3) throw io::InputError("goal", "expected (x, y, theta)");
   pl::Options o;
   if (method == "paper") o.method = pl::Method::Paper;
   else if (method == "direct") o.method = pl::Method::Direct;
   else throw io::InputError("method", "must be 'paper' or 'direct'");
+  if (criterion == "complete") o.criterion = k::Criterion::Complete;
+  else if (criterion != "ics") throw io::InputError("criterion", "must be 'ics' or 'complete'");
+  if (o.criterion == k::Criterion::Complete && o.method != pl::Method::Direct)
+    throw io::InputError("criterion", "the complete criterion plans with the direct method only");
   if (max_moves < 1) throw io::InputError("max_moves", "must be at least 1");
   o.max_moves = max_moves;
   const std::array<io::Number, 3> g{io::parse_number(goal[0], "goal"), io::parse_number(goal[1], "goal"),
@@ -219,7 +224,7 @@ PyPlan plan(const PyScene& s, const std::vector<std::string>& goal, const std::s
   PyPlan p{pl::to_plan_spec(r, s.spec), {}};
   p.summary = py::dict("moves"_a = r.plan.steps.size(), "captured"_a = r.captured,
                        "translation_cycles"_a = r.translation_cycles, "rotation_cycles"_a = r.rotation_cycles,
-                       "method"_a = pl::to_string(o.method));
+                       "method"_a = pl::to_string(o.method), "criterion"_a = k::to_string(o.criterion));
   return p;
 }
 
@@ -325,7 +330,7 @@ PYBIND11_MODULE(_ics, m) {
       .def("caged", &caged)
       .def("escape", &escape)
       .def("grasps", &grasps, "top"_a = 5)
-      .def("plan", &plan, "goal"_a, "method"_a = "direct", "max_moves"_a = 20000);
+      .def("plan", &plan, "goal"_a, "method"_a = "direct", "max_moves"_a = 20000, "criterion"_a = "ics");
   py::class_<PyPlan>(m, "PlanCore")
       .def_static("from_text", [](const std::string& t) { return PyPlan{plan_from_text(t), {}}; })
       .def_static("from_path", [](const std::string& p) { return PyPlan{io::load_plan(p), {}}; })

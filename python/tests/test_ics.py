@@ -1,5 +1,6 @@
 """The Python module against the tool and against independent facts (run by ctest with pytest)."""
 import json
+import math
 import os
 import subprocess
 import threading
@@ -79,6 +80,29 @@ def test_complete_criterion_exactly_certify_and_bracket():
     assert plan.certify()["criterion"] == "ics"
     with pytest.raises(ics.InputError):
         plan.certify(criterion="strict")
+
+
+def test_plan_with_the_complete_criterion_names_it_and_certifies():
+    # The pentagon turned by 58 degrees about its area centroid (no translation: no survey).
+    poly = [(0, 0), (2, 0), (2.5, 1.2), (1, 2), (-0.5, 1.1)]
+    a = cx = cy = 0.0
+    for (x0, y0), (x1, y1) in zip(poly, poly[1:] + poly[:1]):
+        c = x0 * y1 - x1 * y0
+        a, cx, cy = a + c, cx + (x0 + x1) * c, cy + (y0 + y1) * c
+    a /= 2
+    cx, cy, t = cx / (6 * a), cy / (6 * a), math.radians(58)
+    goal = (cx - (math.cos(t) * cx - math.sin(t) * cy), cy - (math.sin(t) * cx + math.cos(t) * cy), t)
+    scene = ics.Scene.load({"polygon": [list(p) for p in poly], "disc_radius": "0.1", "object_pose": [0, 0, 0],
+                            "grasp": {"edges": [0, 2, 3], "at": ["0.521762", "0.5", "0.485913"]}})
+    plan = ics.plan(scene, goal, criterion="complete")
+    assert plan.summary["criterion"] == "complete"
+    assert plan.to_dict()["criterion"] == "complete"
+    rep = plan.certify()  # the criterion the plan names
+    assert rep["criterion"] == "complete" and rep.verdict == "certified"
+    with pytest.raises(ics.InputError):
+        ics.plan(scene, goal, criterion="strict")
+    with pytest.raises(ics.InputError):
+        ics.plan(scene, goal, method="paper", criterion="complete")
 
 
 def test_curves_are_numpy_arrays_and_the_minimum_of_the_contact_curve_is_zero():

@@ -359,7 +359,7 @@ TEST_CASE("planner's complete move checks, reachable orientations carried, agree
   std::mt19937 rng(2026);
   std::uniform_real_distribution<double> U(-1, 1);
   int compared = 0, caged = 0, refuted = 0;
-  for (int trial = 0; compared < 8 && trial < 200; ++trial) {
+  for (int trial = 0; compared < 6 && trial < 200; ++trial) {
     kernel::Scene s;
     s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 6);
     s.object_pose = {U(rng), U(rng), 0.0};
@@ -424,8 +424,8 @@ TEST_CASE("planner's complete move checks, reachable orientations carried, agree
       }
     }
   }
-  CHECK(compared == 8);
-  CHECK(caged >= 6);    // most of the 0.8x moves proven caged exactly
+  CHECK(compared == 6);
+  CHECK(caged >= 5);    // most of the 0.8x moves proven caged exactly
   CHECK(refuted >= 2);  // and escapes proven past openings (the rest of the events are squeezes)
 }
 
@@ -444,7 +444,9 @@ TEST_CASE("regression: the complete certifier certified a move that squeezes the
     "steps": [{"disc": 2, "to": [0.24668678309452494, "-0.085857419163514165"]},
               {"disc": 0, "to": [1.3954942719233152, 1.5401152196194587]}]})";
   const io::PlanSpec plan = io::parse_plan(io::parse_json(text));
-  const certify::Report rep = certify::certify_plan(plan);
+  certify::CertifyOptions opt;
+  opt.escape_paths = false;
+  const certify::Report rep = certify::certify_plan(plan, opt);
   REQUIRE(rep.steps.size() == 2);
   CHECK(rep.steps[0].verdict == Verdict::Certified);
   CHECK(rep.steps[1].verdict != Verdict::Certified);

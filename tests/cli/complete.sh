@@ -95,6 +95,31 @@ ok '[ $st -eq 1 ] && grep -q "floating point: refuted" "$tmp/past-fp.txt" && gre
 "$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion nonsense > /dev/null 2>&1; st=$?
 ok '[ $st -eq 2 ]'
 
+# ics plan --criterion complete: every move checked with the complete criterion (ICS first); the
+# plan names its criterion, and the exact certifier (which reads the plan only) certifies it. A
+# pentagon turned by 58 degrees about its centroid (a goal without translation: no survey).
+cat > "$tmp/pent.json" <<'JSON'
+{"polygon": [[0, 0], [2, 0], [2.5, 1.2], [1, 2], [-0.5, 1.1]], "disc_radius": "0.1", "object_pose": [0, 0, 0],
+ "grasp": {"edges": [0, 2, 3], "at": ["0.521762", "0.5", "0.485913"]}}
+JSON
+goal=$($py -c "
+import math
+P=[(0,0),(2,0),(2.5,1.2),(1,2),(-0.5,1.1)]
+A=cx=cy=0
+for i in range(5):
+    (x0,y0),(x1,y1)=P[i],P[(i+1)%5]; c=x0*y1-x1*y0; A+=c; cx+=(x0+x1)*c; cy+=(y0+y1)*c
+A/=2; cx/=6*A; cy/=6*A; t=math.radians(58)
+print('%.17g,%.17g,%.17g' % (cx-(math.cos(t)*cx-math.sin(t)*cy), cy-(math.sin(t)*cx+math.cos(t)*cy), t))")
+"$ics" plan "$tmp/pent.json" --goal="$goal" --criterion complete -o "$tmp/pent-plan.json" --json > "$tmp/pent-sum.json"; st=$?
+ok '[ $st -eq 0 ] && $py -c "import json,sys; j=json.load(open(sys.argv[1])); p=json.load(open(sys.argv[2]))
+assert j[\"criterion\"]==\"complete\" and j[\"exact_verdict\"]==\"certified\" and p[\"criterion\"]==\"complete\", (j, p.get(\"criterion\"))" "$tmp/pent-sum.json" "$tmp/pent-plan.json"'
+"$ics" certify "$tmp/pent-plan.json" --fp > "$tmp/pent-cert.txt"; st=$?
+ok '[ $st -eq 0 ] && grep -q "certified (complete criterion)" "$tmp/pent-cert.txt" && grep -q "disagrees with exact on 0 step" "$tmp/pent-cert.txt"'
+"$ics" plan "$tmp/pent.json" --goal="$goal" --criterion complete --method paper -o "$tmp/x.json" > /dev/null 2> "$tmp/err.txt"; st=$?
+ok '[ $st -eq 2 ] && grep -q "criterion" "$tmp/err.txt" && [ ! -e "$tmp/x.json" ]'
+"$ics" plan "$tmp/pent.json" --goal="$goal" --criterion strict -o "$tmp/x.json" > /dev/null 2>&1; st=$?
+ok '[ $st -eq 2 ] && [ ! -e "$tmp/x.json" ]'
+
 # The capture region: a picture, a count; bad --fixed is a usage error; nothing overwritten.
 "$ics" capture-region "$data/pentagon-loose.json" --fixed 0,1 --svg "$tmp/cap.svg" --grid 30 > "$tmp/cap.txt"; st=$?
 ok '[ $st -eq 0 ] && grep -q "<svg" "$tmp/cap.svg" && grep -q "positions of disc 2 cage the object" "$tmp/cap.txt"'
