@@ -11,55 +11,25 @@ namespace {
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 }  // namespace
 
-double signed_distance_feature(const std::vector<Vec2>& polygon, const Vec2& p, bool* vertex, int* index) {
+namespace {
+/// Signed distance from p to a convex CCW polygon with its nearest feature; `line(e)` is the signed
+/// distance from p to edge e's line (> 0 outside).
+template <class Line>
+double nearest_feature(const std::vector<Vec2>& polygon, const Vec2& p, Line line_of, bool* vertex, int* index) {
   const int n = static_cast<int>(polygon.size());
-  double line_max = -INFINITY;
-  int line_arg = 0;
-  double best = INFINITY;
-  int best_e = 0;
-  double best_t = 0.5;
-  for (int e = 0; e < n; ++e) {
-    const Vec2& a = polygon[e];
-    const Vec2 ab = polygon[(e + 1) % n] - a;
-    const double len = ab.norm();
-    const double line = -cross(ab, p - a) / len;  // signed distance to the edge's line, > 0 outside
-    if (line > line_max) line_max = line, line_arg = e;
-    if (line > 0) {
-      const double t = std::clamp((p - a).dot(ab) / (len * len), 0.0, 1.0);
-      const double d = (a + t * ab - p).norm();
-      if (d < best) best = d, best_e = e, best_t = t;
-    }
-  }
-  if (line_max <= 0) {
-    if (vertex) *vertex = false;
-    if (index) *index = line_arg;
-    return line_max;
-  }
-  const bool at_vertex = best_t <= 0.0 || best_t >= 1.0;
-  if (vertex) *vertex = at_vertex;
-  if (index) *index = at_vertex ? (best_t <= 0.0 ? best_e : (best_e + 1) % n) : best_e;
-  return best;
-}
-
-namespace complete_detail {
-
-// signed_distance_feature with the solver's unit normals and offsets (no square root per edge:
-// the offset fit's inner loop).
-double OffsetSolver::sd(const Vec2& x, bool* vertex, int* index) const {
-  const int n = static_cast<int>(poly.size());
   double line_max = -INFINITY;
   int line_arg = 0;
   double best2 = INFINITY;
   int best_e = 0;
   double best_t = 0.5;
   for (int e = 0; e < n; ++e) {
-    const double line = normals[e].dot(x) - offsets[e];  // > 0 outside the edge's line
+    const double line = line_of(e);
     if (line > line_max) line_max = line, line_arg = e;
     if (line > 0) {
-      const Vec2& a = poly[e];
-      const Vec2 ab = poly[e + 1 == n ? 0 : e + 1] - a;
-      const double t = std::clamp((x - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
-      const double d2 = (a + t * ab - x).squaredNorm();
+      const Vec2& a = polygon[e];
+      const Vec2 ab = polygon[e + 1 == n ? 0 : e + 1] - a;
+      const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const double d2 = (a + t * ab - p).squaredNorm();
       if (d2 < best2) best2 = d2, best_e = e, best_t = t;
     }
   }
@@ -72,6 +42,24 @@ double OffsetSolver::sd(const Vec2& x, bool* vertex, int* index) const {
   if (vertex) *vertex = at_vertex;
   if (index) *index = at_vertex ? (best_t <= 0.0 ? best_e : (best_e + 1) % n) : best_e;
   return std::sqrt(best2);
+}
+}  // namespace
+
+double signed_distance_feature(const std::vector<Vec2>& polygon, const Vec2& p, bool* vertex, int* index) {
+  const int n = static_cast<int>(polygon.size());
+  return nearest_feature(polygon, p, [&](int e) {
+    const Vec2& a = polygon[e];
+    const Vec2 ab = polygon[(e + 1) % n] - a;
+    return -cross(ab, p - a) / ab.norm();
+  }, vertex, index);
+}
+
+namespace complete_detail {
+
+// signed_distance_feature with the solver's unit normals and offsets (no square root per edge:
+// the offset fit's inner loop).
+double OffsetSolver::sd(const Vec2& x, bool* vertex, int* index) const {
+  return nearest_feature(poly, x, [&](int e) { return normals[e].dot(x) - offsets[e]; }, vertex, index);
 }
 
 double OffsetSolver::objective(const Vec2& u, double stop_above) const {
