@@ -274,7 +274,7 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   return 0;
 }
 
-int run_demo(const std::string& out_dir, double radius, const std::string& method, bool as_json) {
+int run_demo(const std::string& out_dir, double radius, const std::string& method, bool as_json, bool complete) {
   const pl::Method chosen = parse_method(method);
   if (out_dir == "-") throw UsageError("--out: a folder, not standard output");
   Outputs files(true, {});  // the demo replaces its own files in its own folder
@@ -308,6 +308,25 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
     methods[pl::to_string(m)]["fp_verdict"] = fp_plan_verdict(io::parse_plan(io::parse_json(w.text)));
     if (m == chosen) chosen_result = r, chosen_seconds = seconds, chosen_text = w.text, chosen_report = w.report;
   }
+  if (complete) {
+    // The direct method with the complete criterion (seconds, not milliseconds): a third column.
+    pl::Options o;
+    o.criterion = k::Criterion::Complete;
+    double seconds = 0;
+    const pl::PlanResult r = timed_plan(s, goal, o, &seconds);
+    require_solved(r);
+    json& c = methods["direct-complete"];
+    c = plan_summary(r, pl::Method::Direct, seconds);
+    const WrittenPlan w = certify_written(pl::to_plan_spec(r, s), true);
+    if (w.report.verdict != certify::Verdict::Certified) {
+      std::fprintf(stderr, "ics: demo (method direct, complete criterion): %s\n", w.reason.c_str());
+      return kNotCertifiedStatus;
+    }
+    files.add(out_dir + "/plan-direct-complete.json", w.text);
+    c["certify_seconds"] = w.certify_seconds;
+    c["exact_verdict"] = certify::to_string(w.report.verdict);
+    c["fp_verdict"] = fp_plan_verdict(io::parse_plan(io::parse_json(w.text)));
+  }
   const std::string plan_path = out_dir + "/plan.json";
   files.add(plan_path, chosen_text);
   add_pictures(files, chosen_result, io::parse_plan(io::parse_json(chosen_text)), out_dir, "Paper demo", &chosen_report);
@@ -322,24 +341,31 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
     return 0;
   }
   std::printf("\nThe paper's experiment: start (0, 0, 0), goal (-1, 0.5, pi/3), homes 1.5 out, r = %g\n", radius);
-  std::printf("  %-34s %-10s %-10s %-10s\n", "", "paper", "method", "method");
-  std::printf("  %-34s %-10s %-10s %-10s\n", "", "(printed)", "paper", "direct");
+  std::printf("  %-34s %-10s %-10s %-10s%s\n", "", "paper", "method", "method", complete ? " direct,   " : "");
+  std::printf("  %-34s %-10s %-10s %-10s%s\n", "", "(printed)", "paper", "direct", complete ? " complete  " : "");
   auto row = [&](const char* name, const char* key, const char* printed, double scale) {
-    std::printf("  %-34s %-10s %-10.5g %-10.5g\n", name, printed, methods["paper"][key].get<double>() * scale,
+    std::printf("  %-34s %-10s %-10.5g %-10.5g", name, printed, methods["paper"][key].get<double>() * scale,
                 methods["direct"][key].get<double>() * scale);
+    if (complete) std::printf(" %-10.5g", methods["direct-complete"][key].get<double>() * scale);
+    std::printf("\n");
+  };
+  auto words = [&](const char* name, const char* key) {
+    std::printf("  %-34s %-10s %-10s %-10s", name, "-", methods["paper"][key].get<std::string>().c_str(),
+                methods["direct"][key].get<std::string>().c_str());
+    if (complete) std::printf(" %-10s", methods["direct-complete"][key].get<std::string>().c_str());
+    std::printf("\n");
   };
   row("translation per cycle", "max_translation_step", "0.092", 1);
   row("rotation per cycle (degrees)", "max_rotation_step_deg", "14.98", 1);
   row("disc moves", "steps", "28", 1);
   row("planning time (ms)", "plan_seconds", "< 1000", 1e3);
   row("exact certification time (ms)", "certify_seconds", "-", 1e3);
-  std::printf("  %-34s %-10s %-10s %-10s\n", "verdict, exact", "-", methods["paper"]["exact_verdict"].get<std::string>().c_str(),
-              methods["direct"]["exact_verdict"].get<std::string>().c_str());
-  std::printf("  %-34s %-10s %-10s %-10s\n", "verdict, floating point", "-", methods["paper"]["fp_verdict"].get<std::string>().c_str(),
-              methods["direct"]["fp_verdict"].get<std::string>().c_str());
-  std::printf("wrote %s (method %s; both methods' plans as plan-paper.json, plan-direct.json), configurations.svg, translation-cycle.svg, rotation-cycle.svg, viewer.html,\n"
+  words("verdict, exact", "exact_verdict");
+  words("verdict, floating point", "fp_verdict");
+  std::printf("wrote %s (method %s; both methods' plans as plan-paper.json, plan-direct.json%s), configurations.svg, translation-cycle.svg, rotation-cycle.svg, viewer.html,\n"
               "      grasp.svg and curves.svg in %s\n",
-              plan_path.c_str(), pl::to_string(chosen), out_dir.c_str());
+              plan_path.c_str(), pl::to_string(chosen), complete ? ", the complete criterion's as plan-direct-complete.json" : "",
+              out_dir.c_str());
   return 0;
 }
 
@@ -350,7 +376,7 @@ void add_planner_commands(CLI::App& app, std::function<int()>& action) {
     std::string scene, goal, out, svg_dir, method = "direct", demo_out = "demo-out", criterion = "ics";
     int top = 5, max_moves = 20000;
     double slack = pl::Options{}.slack;
-    bool json = false, force = false, no_certify = false;
+    bool json = false, force = false, no_certify = false, complete = false;
     double radius = 0.0;
   };
   auto o = std::make_shared<Opts>();
@@ -391,7 +417,11 @@ void add_planner_commands(CLI::App& app, std::function<int()>& action) {
   dm->add_option("--radius", o->radius, "disc radius (default 0)")->check(CLI::NonNegativeNumber);
   dm->add_option("--method", o->method, "method of the written plan: paper or direct (default direct)");
   dm->add_flag("--json", o->json, "print one JSON object");
-  dm->callback([o, &action] { action = [o] { return run_demo(o->demo_out, o->radius, o->method, o->json); }; });
+  dm->add_flag("--complete", o->complete,
+               "add a column: the direct method with the complete criterion (plan-direct-complete.json; seconds)");
+  dm->callback([o, &action] {
+    action = [o] { return run_demo(o->demo_out, o->radius, o->method, o->json, o->complete); };
+  });
 }
 
 }  // namespace ics::apps

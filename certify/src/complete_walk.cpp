@@ -71,17 +71,18 @@ struct Slab {
 class Prover {
  public:
   /// mpfi_only: no Interval_nt filter, every check in MPFI (the reference the filter is tested against).
-  Prover(const io::SceneSpec& scene, const exact::Frame& f, bool mpfi_only = false)
-      : body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_), mpfi_only_(mpfi_only) {}
+  Prover(const io::SceneSpec& scene, const exact::Frame& f, bool mpfi_only = false, long box_budget = 400000)
+      : box_budget_(box_budget), body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_),
+        mpfi_only_(mpfi_only) {}
 
   const Body& body() const { return body_; }
   long boxes = 0;
   bool high_precision = false;
-  /// Boxes one step (or one refutation) may try before it is given up as unproven: a step that
-  /// creeps along a zero margin would otherwise subdivide without end.
-  static constexpr long kBoxBudget = 400000;
-  long budget_end = kBoxBudget;
-  void new_budget() { budget_end = boxes + kBoxBudget; }
+  /// Boxes one step (or one refutation) may try before it is given up as unproven
+  /// (CertifyOptions::box_budget).
+  const long box_budget_;
+  long budget_end = box_budget_;
+  void new_budget() { budget_end = boxes + box_budget_; }
 
   /// The floating-point scene with the discs of m at s.
   k::Scene scene_at(const Motion& m, double s) const {
@@ -554,7 +555,7 @@ std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, cons
 
 void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
                          Report& rep, const CertifyOptions& options) {
-  Prover pr(plan.scene, f, options.exact_only);
+  Prover pr(plan.scene, f, options.exact_only, options.box_budget);
   const exact::Pose3 pose = exact::pose_of(plan.scene.object_pose);
   const double theta0 = plan.scene.object_pose[2].value;
   Motion still;

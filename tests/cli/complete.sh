@@ -120,6 +120,16 @@ ok '[ $st -eq 2 ] && grep -q "criterion" "$tmp/err.txt" && [ ! -e "$tmp/x.json" 
 "$ics" plan "$tmp/pent.json" --goal="$goal" --criterion strict -o "$tmp/x.json" > /dev/null 2>&1; st=$?
 ok '[ $st -eq 2 ] && [ ! -e "$tmp/x.json" ]'
 
+# ics demo --complete: a third column, the direct method with the complete criterion, its plan
+# written beside the others and certified with the criterion it names.
+"$ics" demo --complete --out "$tmp/demo" --json > "$tmp/demo.json"; st=$?
+ok '[ $st -eq 0 ] && [ -s "$tmp/demo/plan-direct-complete.json" ] && $py -c "import json,sys
+j=json.load(open(sys.argv[1])); c=j[\"methods\"][\"direct-complete\"]
+assert c[\"criterion\"]==\"complete\" and c[\"exact_verdict\"]==\"certified\" and c[\"fp_verdict\"]==\"certified\", c
+assert j[\"methods\"][\"direct\"][\"criterion\"]==\"ics\"" "$tmp/demo.json"'
+"$ics" certify "$tmp/demo/plan-direct-complete.json" > "$tmp/demo-cert.txt"; st=$?
+ok '[ $st -eq 0 ] && grep -q "certified (complete criterion)" "$tmp/demo-cert.txt"'
+
 # The capture region: a picture, a count; bad --fixed is a usage error; nothing overwritten.
 "$ics" capture-region "$data/pentagon-loose.json" --fixed 0,1 --svg "$tmp/cap.svg" --grid 30 > "$tmp/cap.txt"; st=$?
 ok '[ $st -eq 0 ] && grep -q "<svg" "$tmp/cap.svg" && grep -q "positions of disc 2 cage the object" "$tmp/cap.txt"'

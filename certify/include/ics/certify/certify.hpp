@@ -105,6 +105,9 @@ struct CertifyOptions {
   /// Complete criterion: try the paper's exact certifier first (an ICS cage is a complete cage);
   /// off: the complete criterion's box certificates decide every step (for testing them).
   bool ics_first = true;
+  /// Complete criterion: boxes one step (or one refutation) may try before it is given up as
+  /// unproven (a step that creeps along a zero margin would subdivide without end).
+  long box_budget = 400000;
 };
 
 /// Certifies a plan as written: each caged step goes through the interval filter first and to
