@@ -143,12 +143,20 @@ class Prover {
     const k::CompleteSlices sl(sc);
     if (slab.whole || sl.jam_margin(slab.mid) > 0) return slab.mid;
     double best = -INFINITY, at = slab.mid;
-    for (int i = 1; i < 256; ++i) {
-      const double th = slab.a + (slab.b - slab.a) * i / 256;
-      const double j = sl.jam_margin(th);
-      if (j > best) best = j, at = th;
-    }
+    grid_max(sl, slab.a, slab.b, best, at);
     return at;
+  }
+
+  /// The largest jam margin on the 255 inner points of a 256-grid of [a, b], where it exceeds
+  /// `best` (then `best` and `at` are updated and the result is true).
+  static bool grid_max(const k::CompleteSlices& sl, double a, double b, double& best, double& at) {
+    bool found = false;
+    for (int i = 1; i < 256; ++i) {
+      const double th = a + (b - a) * i / 256;
+      const double j = sl.jam_margin(th);
+      if (j > best) best = j, at = th, found = true;
+    }
+    return found;
   }
 
   /// The orientation of the largest jam margin in the slab (a grid of 256, and w itself):
@@ -165,11 +173,7 @@ class Prover {
       half = std::max(0.5 * (h.hi - h.lo), 1e-9);
     }
     const double a = slab.whole ? w - M_PI : slab.a, b = slab.whole ? w + M_PI : slab.b;
-    for (int i = 1; i < 256; ++i) {
-      const double th = a + (b - a) * i / 256;
-      const double v = sl.jam_margin(th);
-      if (v > best) best = v, at = th, half = (b - a) / 256;
-    }
+    if (grid_max(sl, a, b, best, at)) half = (b - a) / 256;
     const double g = (std::sqrt(5.0) - 1) / 2;
     double lo = at - half, hi = at + half, c = hi - g * (hi - lo), d = lo + g * (hi - lo);
     double fc = sl.jam_margin(c), fd = sl.jam_margin(d);
