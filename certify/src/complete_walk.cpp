@@ -68,14 +68,71 @@ struct Slab {
   bool whole = false;
 };
 
+/// The frame the proofs are made in: the world translated exactly by -origin, the origin the
+/// object's vertex mean at its pose, rounded to doubles (a binary rational: any origin will do,
+/// applied exactly). The question is invariant under translations; the intervals' and the
+/// proposals' rounding is not: at 1e6 a world coordinate's ulp (1.2e-10) is wider than a closing
+/// move's hole (~1e-9), and no box could be proven there. Reports (disc positions, escape paths)
+/// are translated back.
+struct LocalFrame {
+  double ox = 0, oy = 0;
+  QPoint origin{Q(0), Q(0)};
+  LocalFrame(const exact::Pose3& world_pose, const Body& body) {
+    const double th = world_pose.theta.doubleValue(), cx = body.centroid[0].doubleValue(), cy = body.centroid[1].doubleValue();
+    ox = world_pose.x.doubleValue() + std::cos(th) * cx - std::sin(th) * cy;
+    oy = world_pose.y.doubleValue() + std::sin(th) * cx + std::cos(th) * cy;
+    origin = {rational_of_double(ox), rational_of_double(oy)};
+  }
+  QPoint local(const QPoint& p) const { return {p[0] - origin[0], p[1] - origin[1]}; }
+  exact::Pose3 local(const exact::Pose3& p) const { return {p.x - origin[0], p.y - origin[1], p.theta}; }
+  /// The scene's floating-point form in this frame (for proposals only): the polygon about its
+  /// vertex mean (exact differences rounded once, however far the object frame's origin is), its
+  /// pose moved to match, and the discs at q (local).
+  k::Scene kernel_scene(const io::SceneSpec& scene, const Body& body, const exact::Pose3& local_pose,
+                        const std::array<QPoint, 3>& q) const {
+    k::Scene sc = io::to_kernel(scene);
+    for (size_t i = 0; i < sc.polygon.size(); ++i)
+      sc.polygon[i] = {body.polygon[i][0].doubleValue(), body.polygon[i][1].doubleValue()};
+    // world = R p + t with p = p' + c: the new pose's translation is t + R c (about 0 here).
+    const double th = local_pose.theta.doubleValue(), cx = body.centroid[0].doubleValue(),
+                 cy = body.centroid[1].doubleValue();
+    const double rcx = std::cos(th) * cx - std::sin(th) * cy, rcy = std::sin(th) * cx + std::cos(th) * cy;
+    sc.object_pose.x = (local_pose.x + rational_of_double(rcx)).doubleValue();
+    sc.object_pose.y = (local_pose.y + rational_of_double(rcy)).doubleValue();
+    for (int i = 0; i < 3; ++i) sc.discs[i] = {q[i][0].doubleValue(), q[i][1].doubleValue()};
+    return sc;
+  }
+  /// A pose of the kernel scene (the polygon about its vertex mean c, local) in the world and
+  /// the scene's object frame: x + origin - R(theta) c.
+  k::Pose world_pose(const k::Pose& p, const Body& body) const {
+    const double cx = body.centroid[0].doubleValue(), cy = body.centroid[1].doubleValue();
+    const double c = std::cos(p.theta), s = std::sin(p.theta);
+    return {p.x + ox - (c * cx - s * cy), p.y + oy - (s * cx + c * cy), p.theta};
+  }
+};
+
 class Prover {
  public:
   /// mpfi_only: no Interval_nt filter, every check in MPFI (the reference the filter is tested against).
-  Prover(const io::SceneSpec& scene, const exact::Frame& f, bool mpfi_only = false, long box_budget = 400000)
-      : box_budget_(box_budget), body_(make_body(f.vertices, f.radius)), base_(io::to_kernel(scene)), iv_(body_),
-        mpfi_only_(mpfi_only) {}
+  /// The scene in the local frame `lf`: exact pose `local_pose`, discs at q (local); the user's
+  /// own (world) scene is kept for what is reported in it: the start's collision check and escape
+  /// paths, with the tolerances of its coordinates' rounding.
+  Prover(const io::SceneSpec& scene, const Body& body, const LocalFrame& lf, const exact::Pose3& local_pose,
+         const std::array<QPoint, 3>& q, bool mpfi_only = false, long box_budget = 400000)
+      : box_budget_(box_budget), body_(body), lf_(lf), base_(lf.kernel_scene(scene, body, local_pose, q)),
+        world_(io::to_kernel(scene)), iv_(body_), mpfi_only_(mpfi_only) {}
 
   const Body& body() const { return body_; }
+  const LocalFrame& frame() const { return lf_; }
+  /// The world scene (the user's numbers) with the discs of m at s, each rounded once.
+  k::Scene world_scene_at(const Motion& m, double s) const {
+    k::Scene sc = world_;
+    for (int i = 0; i < 3; ++i) {
+      const QPoint p = m.at(i, Q(s));
+      sc.discs[i] = {(p[0] + lf_.origin[0]).doubleValue(), (p[1] + lf_.origin[1]).doubleValue()};
+    }
+    return sc;
+  }
   long boxes = 0;
   bool high_precision = false;
   /// Boxes one step (or one refutation) may try before it is given up as unproven
@@ -340,10 +397,18 @@ class Prover {
   }
 
   Body body_;
-  k::Scene base_;
+  LocalFrame lf_;
+  k::Scene base_, world_;
   Checker<Iv> iv_;
   bool mpfi_only_ = false;
 };
+
+/// s for people: %g (std::to_string prints 1e-9 as 0.000000).
+std::string shortest(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
 
 Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
 
@@ -487,15 +552,19 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
       wt.theta = th;
       wt.i = end.i, wt.j = end.j;
       wt.amount = -sl.pair_margin(end.i, end.j, th);
-      if (m.k >= 0) wt.disc_x = sc.discs[m.k].x(), wt.disc_y = sc.discs[m.k].y();
+      if (m.k >= 0) {
+        const k::Scene world = pr.world_scene_at(m, s_star);
+        wt.disc_x = world.discs[m.k].x(), wt.disc_y = world.discs[m.k].y();
+      }
       if (with_path) {
-        k::Scene esc = sc;
+        // In the user's coordinates: the kernel's tolerances there allow for their rounding.
+        k::Scene esc = pr.world_scene_at(m, s_star);
         if (pose) {
           esc.object_pose = *pose;
         } else {
           k::OffsetFit fit;
           sl.jam_margin(theta_ref, &fit);
-          esc.object_pose = sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref);
+          esc.object_pose = pr.frame().world_pose(sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref), pr.body());
         }
         const k::EscapePath path = k::escape_path(esc);
         if (path.status == k::EscapeStatus::Found)
@@ -527,7 +596,7 @@ std::optional<std::string> hole_chain(Prover& pr, const std::vector<Motion>& don
   }
   if (!arc(m, th, mid)) return std::nullopt;
   return "; the hole is followed from the object's orientation at the start through " + std::to_string(done.size()) +
-         " certified step(s)" + (*s_from > 0 ? " (from s = " + std::to_string(*s_from) + " of the first: an immobilizing start)" : "");
+         " certified step(s)" + (*s_from > 0 ? " (from s = " + shortest(*s_from) + " of the first: an immobilizing start)" : "");
 }
 
 /// (S) with the first slab: the object at its pose is enclosed and inside the slab, whose ends are
@@ -559,12 +628,17 @@ std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, cons
 
 void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
                          Report& rep, const CertifyOptions& options) {
-  Prover pr(plan.scene, f, options.exact_only, options.box_budget);
-  const exact::Pose3 pose = exact::pose_of(plan.scene.object_pose);
+  const exact::Pose3 world_pose = exact::pose_of(plan.scene.object_pose);
+  const Body body = make_body(f.vertices, f.radius);
+  const LocalFrame lf(world_pose, body);
+  const exact::Pose3 pose = lf.local(world_pose);
+  for (QPoint& c : q) c = lf.local(c);
+  Prover pr(plan.scene, body, lf, pose, q, options.exact_only, options.box_budget);
   const double theta0 = plan.scene.object_pose[2].value;
   Motion still;
   still.q = q;
-  const k::Scene start_scene = pr.scene_at(still, 0);
+  // The user's scene at the start (its coordinates' rounding allowed for).
+  const k::Scene start_scene = pr.world_scene_at(still, 0);
   // A disc overlapping the object at its pose (beyond the kernel's tolerance) makes the question
   // meaningless: invalid input without approach steps, a refuted start with them.
   const k::CompleteCage at_start = k::caged(start_scene);
@@ -604,7 +678,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     sr.index = static_cast<int>(i);
     Motion m;
     m.q = q, m.k = st.disc;
-    m.to = {exact::rational(st.to[0].text), exact::rational(st.to[1].text)};
+    m.to = lf.local(QPoint{exact::rational(st.to[0].text), exact::rational(st.to[1].text)});
     const long boxes0 = pr.boxes;
     pr.high_precision = false;
     if (rep.start == Verdict::Refuted || (rep.first_failure && *rep.first_failure < sr.index)) {
@@ -633,7 +707,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
             if (!s_from) return std::nullopt;
             if (*s_from == 0) return std::string();
             return "; the start is immobilizing: the hole at the object's orientation is proven from s = " +
-                   std::to_string(*s_from) + " on, where the pairs' triangle encloses the object again (that the "
+                   shortest(*s_from) + " on, where the pairs' triangle encloses the object again (that the "
                    "object is still at its pose there is assumed)";
           });
         } else if (const std::optional<std::string> chain = hole_chain(pr, done, mids, m, mid, pose, theta0)) {
@@ -661,19 +735,23 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
 ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy) {
   if (disc < 0 || disc > 2) throw io::InputError("--disc", "disc index " + std::to_string(disc) + " out of range 0..2");
   const exact::Frame f = exact::make_frame(scene, false);
-  const std::array<QPoint, 3> q = exact::disc_centres(scene);
+  const exact::Pose3 world_pose = exact::pose_of(scene.object_pose);
+  const Body body = make_body(f.vertices, f.radius);
+  const LocalFrame lf(world_pose, body);
+  const exact::Pose3 pose = lf.local(world_pose);
+  std::array<QPoint, 3> q = exact::disc_centres(scene);
+  for (QPoint& c : q) c = lf.local(c);
   const Q vx = exact::rational(dx.text), vy = exact::rational(dy.text);
   if (vx == Q(0) && vy == Q(0)) throw io::InputError("--dir", "direction must be a finite non-zero vector");
-  const k::Scene ks = io::to_kernel(scene);
+  const k::Scene ks = lf.kernel_scene(scene, body, pose, q);
   const double norm = std::hypot(vx.doubleValue(), vy.doubleValue());
   const k::CompleteMaxIcs fp = k::max_ics_complete(ks, disc, k::Vec2(vx.doubleValue(), vy.doubleValue()) / norm);
   if (fp.status != k::MaxIcsStatus::Ok) throw io::InputError("discs", fp.message);
   if (fp.event.kind != k::CompleteMotionEvent::Kind::Opening && fp.event.kind != k::CompleteMotionEvent::Kind::Merge)
     throw io::InputError("--dir", std::string("the complete MaxICS along this direction ends by \"") +
                                       k::to_string(fp.event.kind) + "\": only openings are bracketed so far");
-  const exact::Pose3 pose = exact::pose_of(scene.object_pose);
   const double theta0 = scene.object_pose[2].value;
-  Prover pr(scene, f);
+  Prover pr(scene, body, lf, pose, q);
   const double t_guess = fp.max_ics / norm;  // travel in units of |(dx, dy)|
   const bool immobilizing = fp.start.caged() && fp.start.hi - fp.start.lo < 1e-6;
   for (double delta : {1e-9, 1e-7, 1e-5, 1e-3}) {

@@ -469,3 +469,65 @@ TEST_CASE("regression: the complete certifier certified a move that squeezes the
   CHECK(m.event.kind == kernel::CompleteMotionEvent::Kind::Vanishes);
   CHECK(m.max_ics == Approx(len / 1.2).epsilon(1e-3));
 }
+
+TEST_CASE("regression: complete plans far from the origin were unproven (the certifier rounded world coordinates)",
+          "[certify][complete][regression][invariance]") {
+  // `ics plan --criterion complete` of the pentagon grasp (edges 0, 2, 3; r = 0.1) posed at
+  // (1e6, 1e6), goal 1 left, 0.5 up, turned pi/3: 30 moves. The certifier proved its boxes in world
+  // coordinates, whose enclosures at 1e6 are 1.2e-10 wide, wider than the hole near the end of a
+  // closing move (~1e-9): step 26 was `unproven` (the same plan moved to the origin certified).
+  // The second file is the same plan with the polygon itself at 1e6 (pose at the origin): the
+  // translation comes from the object frame, not the pose. Both exact translations of one plan.
+  for (const char* name : {"pentagon-complete-pose-1e6.json", "pentagon-complete-polygon-1e6.json"}) {
+    INFO(name);
+    const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) + "/" + name);
+    REQUIRE(plan.steps.size() == 30);
+    const certify::Report rep = certify::certify_plan(plan);
+    CHECK(rep.criterion == kernel::Criterion::Complete);
+    CHECK(rep.verdict == Verdict::Certified);
+  }
+}
+
+TEST_CASE("complete certifier: an escape far from the origin is reported in world coordinates",
+          "[certify][complete][invariance]") {
+  // The unit triangle, r = 1/10, at the origin and moved by (1e6, 1e6); disc 1 pulled past the
+  // complete MaxICS (0.4285): the escape is proven at the same s, its path starts at the object's
+  // pose and passes the sampled collision check.
+  double s_origin = -1;
+  for (double offset : {0.0, 1e6}) {
+    INFO("offset " << offset);
+    kernel::Scene s = oracle::midpoint_triangle(0.1);
+    const Vec2 shift(offset, offset);
+    s.object_pose.x += shift.x(), s.object_pose.y += shift.y();
+    for (Vec2& d : s.discs) d += shift;
+    const io::SceneSpec spec = io::from_kernel(s);
+    const kernel::Scene ks = io::to_kernel(spec);
+    const Vec2 dir(0, 1);
+    const double t = 0.44;
+    certify::CertifyOptions opt;
+    opt.criterion = kernel::Criterion::Complete;
+    const certify::Report rep = certify::certify_plan(one_step(spec, 1, dir, t), opt);
+    REQUIRE(rep.steps.size() == 1);
+    REQUIRE(rep.steps[0].witness);
+    const certify::Witness& w = *rep.steps[0].witness;
+    INFO(w.kind << ": " << w.note);
+    REQUIRE(w.kind == "escape");
+    if (s_origin < 0) s_origin = w.s;
+    CHECK(w.s == Approx(s_origin).epsilon(1e-6));
+    const Vec2 disc_at = ks.discs[1] + w.s * t * dir;
+    CHECK(std::abs(w.disc_x - disc_at.x()) < 1e-6);
+    CHECK(std::abs(w.disc_y - disc_at.y()) < 1e-6);
+    REQUIRE(!w.path.empty());
+    CHECK(w.path.front()[0] == ks.object_pose.x);  // the first pose is the object's, exactly
+    CHECK(w.path.front()[1] == ks.object_pose.y);
+    CHECK(w.path.front()[2] == ks.object_pose.theta);
+    kernel::Scene at = ks;
+    at.discs[1] = disc_at;
+    std::vector<kernel::Pose> path;
+    for (const auto& p : w.path) path.push_back({p[0], p[1], p[2]});
+    const double d = kernel::diameter(ks.polygon);
+    const oracle::PathCheck pc = oracle::check_path(at, path, 1e-3 * d);
+    CHECK(pc.min_clearance > -1e-9 * d);
+    CHECK(pc.end_distance > 2.9 * d);
+  }
+}
