@@ -5,6 +5,7 @@
 #include "ics/certify/certify.hpp"
 #include "ics/io/plan_io.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "one_step.hpp"
 #include "reference_scenes.hpp"
 
 using namespace ics;
@@ -21,17 +22,7 @@ const io::PlanSpec& demo_plan() {
 /// The unit triangle, midpoint contacts, r = 1/10, disc 1 along (0, 1) by `t` (COMPLETE.md: ICS
 /// 0.37564, complete 0.42848).
 io::PlanSpec triangle_step(double t) {
-  io::PlanSpec p;
-  p.scene = io::from_kernel(oracle::midpoint_triangle(0.1));
-  io::StepSpec st;
-  st.disc = 1;
-  const double x = (*p.scene.discs)[1][0].value, y = (*p.scene.discs)[1][1].value + t;
-  char bx[40], by[40];
-  std::snprintf(bx, sizeof bx, "%.17g", x);
-  std::snprintf(by, sizeof by, "%.17g", y);
-  st.to = {io::Number{bx, x}, io::Number{by, y}};
-  p.steps.push_back(st);
-  return p;
+  return oracle::one_step_plan(io::from_kernel(oracle::midpoint_triangle(0.1)), 1, kernel::Vec2(0, 1), t);
 }
 certify::CertifyOptions boxes_only() {
   certify::CertifyOptions o;

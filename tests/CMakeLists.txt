@@ -1,6 +1,6 @@
 # Catch2 tests, one file per unit, mirroring the modules; oracles live in tests/support.
 add_library(ics_test_support STATIC support/oracle.cpp support/hp_oracle.cpp support/flood_cage.cpp support/path_check.cpp
-            support/reference_scenes.cpp)
+            support/reference_scenes.cpp support/one_step.cpp)
 target_include_directories(ics_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ics_test_support PUBLIC ics::kernel ics::io quadmath)
 

@@ -231,14 +231,7 @@ class Prover {
     }
     const double a = slab.whole ? w - M_PI : slab.a, b = slab.whole ? w + M_PI : slab.b;
     if (grid_max(sl, a, b, best, at)) half = (b - a) / 256;
-    const double g = (std::sqrt(5.0) - 1) / 2;
-    double lo = at - half, hi = at + half, c = hi - g * (hi - lo), d = lo + g * (hi - lo);
-    double fc = sl.jam_margin(c), fd = sl.jam_margin(d);
-    for (int it = 0; it < 80 && hi - lo > 1e-15; ++it) {
-      if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = sl.jam_margin(c);
-      else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = sl.jam_margin(d);
-    }
-    const double refined = 0.5 * (lo + hi);
+    const double refined = sl.deepest_hole(at - half, at + half, 80);
     return sl.jam_margin(refined) > best ? refined : at;
   }
 

@@ -163,6 +163,17 @@ double CompleteSlices::clearance(const Vec2& tau, double theta) const {
   return c;
 }
 
+double CompleteSlices::deepest_hole(double lo, double hi, int iterations) const {
+  const double g = (std::sqrt(5.0) - 1) / 2;
+  double c = hi - g * (hi - lo), d = lo + g * (hi - lo);
+  double fc = jam_margin(c), fd = jam_margin(d);
+  for (int it = 0; it < iterations && hi - lo > 1e-15; ++it) {
+    if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = jam_margin(c);
+    else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = jam_margin(d);
+  }
+  return 0.5 * (lo + hi);
+}
+
 bool CompleteSlices::in_hole(const Vec2& tau, double theta) const {
   const Vec2 u = rotate(-theta, tau);
   Vec2 p[3];

@@ -45,14 +45,7 @@ bool squeezes(const Scene& s, int disc, const Vec2& to, double theta, double tol
   for (double f : fractions) {
     at.discs[disc] = from + f * (to - from);
     const k::CompleteSlices sl(at);
-    const double g = (std::sqrt(5.0) - 1) / 2;
-    double lo = theta - 0.05, hi = theta + 0.05, c = hi - g * (hi - lo), d = lo + g * (hi - lo);
-    double fc = sl.jam_margin(c), fd = sl.jam_margin(d);
-    for (int it = 0; it < 50; ++it) {
-      if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = sl.jam_margin(c);
-      else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = sl.jam_margin(d);
-    }
-    theta = 0.5 * (lo + hi);
+    theta = sl.deepest_hole(theta - 0.05, theta + 0.05, 50);
     // Before the end, a hole thinner than `pinch` is a near-immobilization on the way (the disc
     // pushes on through it): the exact certificates cannot show the object has room there.
     if (sl.jam_margin(theta) < (f < 1 ? pinch : -tol)) return true;
@@ -62,8 +55,8 @@ bool squeezes(const Scene& s, int disc, const Vec2& to, double theta, double tol
 }  // namespace
 
 CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2, 3>& discs,
-                                      const k::ReachableSet& reach, int disc, const Vec2& to, double margin,
-                                      const Options& o) {
+                                      const k::ReachableSet& reach, int disc, const Vec2& to,
+                                      const MoveDemand& demand, const Options& o) {
   CompleteMoveCheck out;
   const Vec2 d = to - discs[disc];
   const double length = d.norm();
@@ -79,7 +72,7 @@ CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2,
   m.cage = cage_options(o);
   m.hole_tolerance = o.complete_jam_depth;
   m.record_at = length / diam;
-  m.max_travel = length * (1 + std::max(0.0, margin)) / diam;
+  m.max_travel = length * (1 + std::max(0.0, demand.margin)) / diam;
   // A check needs the event located only to 1e-6 of the move, not to 1e-10 of the diameter.
   m.travel_tolerance = std::max(m.travel_tolerance, 1e-6 * m.max_travel);
   const k::CompleteMaxIcs r = k::max_ics_complete(s, disc, d / length, reach, m);
@@ -87,8 +80,8 @@ CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2,
   out.event = r.event;
   out.caged = r.status == k::MaxIcsStatus::Ok && r.event.kind == k::CompleteMotionEvent::Kind::Limit &&
               !r.reach.intervals.empty();
-  if (out.caged && margin == 0.0 && r.reach.intervals.size() == 1) {
-    // A closing move (no margin asked for): the hole must not vanish on the way.
+  if (out.caged && demand.sample_squeezes && demand.margin == 0.0 && r.reach.intervals.size() == 1) {
+    // The hole must not vanish on the way.
     const double tol = std::max(o.overlap_tolerance * diam, k::scene_rounding(s));
     const double pinch = 0.05 * o.slack * diam;
     if (squeezes(s, disc, to, 0.5 * (reach.intervals[0][0] + reach.intervals[0][1]), tol, pinch)) {

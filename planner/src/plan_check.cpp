@@ -39,7 +39,7 @@ FpPlanCheck check_plan_complete(const Plan& plan, double tol) {
         reach = complete_reach(s, q, pose, o);
       }
       if (reach) {
-        const CompleteMoveCheck m = check_move_complete(s, q, *reach, st.disc, st.to, 0.0, o);
+        const CompleteMoveCheck m = check_move_complete(s, q, *reach, st.disc, st.to, {0.0, true}, o);
         c.caged = m.caged;
         c.allowed = m.caged ? c.length : m.allowed;
         reach = m.caged ? std::optional<k::ReachableSet>(m.after) : std::nullopt;

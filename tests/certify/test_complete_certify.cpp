@@ -12,6 +12,7 @@
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/complete_moves.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "one_step.hpp"
 #include "oracle.hpp"
 #include "path_check.hpp"
 #include "reference_scenes.hpp"
@@ -69,22 +70,6 @@ io::SceneSpec midpoint_triangle_spec(bool rotated, const Frac& scale, const Frac
   // The polygon itself is moved (object frame = world frame): the pose stays the identity.
   spec.object_pose = {io::Number{"0", 0.0}, io::Number{"0", 0.0}, io::Number{"0", 0.0}};
   return spec;
-}
-
-/// A one-step plan: disc k of the scene to its centre + t (dx, dy) (t and the direction as doubles, exactly).
-io::PlanSpec one_step(const io::SceneSpec& scene, int k, const Vec2& dir, double t, const std::string& criterion = "") {
-  io::PlanSpec p;
-  p.scene = scene;
-  p.criterion = criterion;
-  io::StepSpec st;
-  st.disc = k;
-  const double x = (*scene.discs)[k][0].value + t * dir.x(), y = (*scene.discs)[k][1].value + t * dir.y();
-  char bx[64], by[64];
-  std::snprintf(bx, sizeof bx, "%.17g", x);
-  std::snprintf(by, sizeof by, "%.17g", y);
-  st.to = {io::Number{bx, x}, io::Number{by, y}};
-  p.steps.push_back(st);
-  return p;
 }
 
 double decimal(const std::string& s) { return std::stod(s); }
@@ -151,7 +136,7 @@ TEST_CASE("complete certifier: one-step plans just inside and just past the comp
     certify::CertifyOptions opt;
     opt.criterion = kernel::Criterion::Complete;
     opt.ics_first = false;
-    const certify::Report in = certify::certify_plan(one_step(spec, k, dir, 0.97 * m.max_ics), opt);
+    const certify::Report in = certify::certify_plan(oracle::one_step_plan(spec, k, dir, 0.97 * m.max_ics), opt);
     CHECK(in.criterion == kernel::Criterion::Complete);
     CHECK(in.start == Verdict::Certified);
     CHECK(in.verdict == Verdict::Certified);
@@ -160,9 +145,9 @@ TEST_CASE("complete certifier: one-step plans just inside and just past the comp
       certify::CertifyOptions mp = opt;
       mp.exact_only = true;
       mp.escape_paths = false;
-      CHECK(certify::certify_plan(one_step(spec, k, dir, 0.97 * m.max_ics), mp).verdict == in.verdict);
+      CHECK(certify::certify_plan(oracle::one_step_plan(spec, k, dir, 0.97 * m.max_ics), mp).verdict == in.verdict);
     }
-    const certify::Report past = certify::certify_plan(one_step(spec, k, dir, 1.03 * m.max_ics), opt);
+    const certify::Report past = certify::certify_plan(oracle::one_step_plan(spec, k, dir, 1.03 * m.max_ics), opt);
     REQUIRE(past.verdict == Verdict::Refuted);
     REQUIRE(past.steps.size() == 1);
     REQUIRE(past.steps[0].witness);
@@ -193,7 +178,7 @@ TEST_CASE("complete certifier: r > 0, a move past the paper's MaxICS but inside 
   // complete 0.42848.
   const io::SceneSpec spec = io::from_kernel(oracle::midpoint_triangle(0.1));
   const Vec2 dir(0, 1);
-  const io::PlanSpec between = one_step(spec, 1, dir, 0.40);
+  const io::PlanSpec between = oracle::one_step_plan(spec, 1, dir, 0.40);
   // The paper's criterion stops short of 0.40 (its exact certifier refuses this start outright:
   // the decimals of an r > 0 grasp are not exactly immobilizing).
   const kernel::MaxIcsResult ics = kernel::max_ics(io::to_kernel(spec), 1, dir);
@@ -204,8 +189,8 @@ TEST_CASE("complete certifier: r > 0, a move past the paper's MaxICS but inside 
   const certify::Report rep = certify::certify_plan(between, opt);
   CHECK(rep.verdict == Verdict::Certified);
   // The plan may name its criterion; the certifier then checks that one.
-  CHECK(certify::certify_plan(one_step(spec, 1, dir, 0.40, "complete")).verdict == Verdict::Certified);
-  CHECK(certify::certify_plan(one_step(spec, 1, dir, 0.44, "complete")).verdict == Verdict::Refuted);
+  CHECK(certify::certify_plan(oracle::one_step_plan(spec, 1, dir, 0.40, "complete")).verdict == Verdict::Certified);
+  CHECK(certify::certify_plan(oracle::one_step_plan(spec, 1, dir, 0.44, "complete")).verdict == Verdict::Refuted);
   // And the exact bracket of the complete MaxICS holds COMPLETE.md's figure.
   const certify::ExactMaxIcs b = certify::exact_complete_max_ics(spec, 1, {"0", 0.0}, {"1", 1.0});
   CHECK(decimal(b.lo) <= 0.428477);
@@ -283,9 +268,9 @@ TEST_CASE("complete certifier: a loose cage where the object turns freely (the h
   REQUIRE(c.whole_circle);
   const Vec2 out = Vec2(-std::cos(M_PI / 6), -std::sin(M_PI / 6));
   // Widening one gap to about 0.22 keeps the square in (its width is at least 1/4).
-  CHECK(certify::certify_plan(one_step(spec, 0, out, 0.02, "complete")).verdict == Verdict::Certified);
+  CHECK(certify::certify_plan(oracle::one_step_plan(spec, 0, out, 0.02, "complete")).verdict == Verdict::Certified);
   // To about 0.4: the square leaves, and the certifier proves it.
-  const certify::Report far = certify::certify_plan(one_step(spec, 0, out, 0.2, "complete"));
+  const certify::Report far = certify::certify_plan(oracle::one_step_plan(spec, 0, out, 0.2, "complete"));
   REQUIRE(far.verdict == Verdict::Refuted);
   REQUIRE(far.steps[0].witness);
   CHECK(far.steps[0].witness->kind == "escape");
@@ -295,9 +280,9 @@ TEST_CASE("complete certifier: an escape after certified steps is proven by foll
           "[certify][complete]") {
   // The unit triangle, r = 1/10: two small moves that keep the cage, then disc 1 far past the
   // complete MaxICS.
-  io::PlanSpec p = one_step(io::from_kernel(oracle::midpoint_triangle(0.1)), 0, Vec2(0, -1), 0.02, "complete");
-  io::PlanSpec second = one_step(p.scene, 2, Vec2(-1, -1).normalized(), 0.015);
-  io::PlanSpec third = one_step(p.scene, 1, Vec2(0, 1), 0.5);
+  io::PlanSpec p = oracle::one_step_plan(io::from_kernel(oracle::midpoint_triangle(0.1)), 0, Vec2(0, -1), 0.02, "complete");
+  io::PlanSpec second = oracle::one_step_plan(p.scene, 2, Vec2(-1, -1).normalized(), 0.015);
+  io::PlanSpec third = oracle::one_step_plan(p.scene, 1, Vec2(0, 1), 0.5);
   p.steps.push_back(second.steps[0]);
   p.steps.push_back(third.steps[0]);
   const certify::Report rep = certify::certify_plan(p);
@@ -373,12 +358,12 @@ TEST_CASE("planner's complete move checks, reachable orientations carried, agree
     const kernel::Scene ks = io::to_kernel(spec);
     const kernel::CompleteMaxIcs m1 = kernel::max_ics_complete(ks, k, dir_k);
     if (m1.status != kernel::MaxIcsStatus::Ok || m1.event.kind == kernel::CompleteMotionEvent::Kind::Limit) continue;
-    const io::PlanSpec first = one_step(spec, k, dir_k, 0.5 * m1.max_ics);
+    const io::PlanSpec first = oracle::one_step_plan(spec, k, dir_k, 0.5 * m1.max_ics);
     const Vec2 q1(first.steps[0].to[0].value, first.steps[0].to[1].value);
     planner::Options po;
     const auto reach0 = planner::complete_reach(ks, ks.discs, ks.object_pose, po);
     REQUIRE(reach0);
-    const planner::CompleteMoveCheck c1 = planner::check_move_complete(ks, ks.discs, *reach0, k, q1, 0.0, po);
+    const planner::CompleteMoveCheck c1 = planner::check_move_complete(ks, ks.discs, *reach0, k, q1, {0.0, true}, po);
     REQUIRE(c1.caged);
     std::array<Vec2, 3> q = ks.discs;
     q[k] = q1;
@@ -402,7 +387,7 @@ TEST_CASE("planner's complete move checks, reachable orientations carried, agree
       st.to = {io::Number{bx, std::stod(bx)}, io::Number{by, std::stod(by)}};
       two.steps.push_back(st);
       const Vec2 written(st.to[0].value, st.to[1].value);
-      const bool fp = planner::check_move_complete(ks, q, c1.after, j, written, 0.0, po).caged;
+      const bool fp = planner::check_move_complete(ks, q, c1.after, j, written, {0.0, true}, po).caged;
       certify::CertifyOptions opt;
       opt.criterion = kernel::Criterion::Complete;
       opt.ics_first = false;
@@ -459,7 +444,7 @@ TEST_CASE("regression: the complete certifier certified a move that squeezes the
   const auto reach0 = planner::complete_reach(ks, ks.discs, ks.object_pose, po);
   REQUIRE(reach0);
   const Vec2 q2(plan.steps[0].to[0].value, plan.steps[0].to[1].value);
-  const planner::CompleteMoveCheck c0 = planner::check_move_complete(ks, ks.discs, *reach0, 2, q2, 0.0, po);
+  const planner::CompleteMoveCheck c0 = planner::check_move_complete(ks, ks.discs, *reach0, 2, q2, {0.0, true}, po);
   REQUIRE(c0.caged);
   kernel::Scene after = ks;
   after.discs[2] = q2;
@@ -506,7 +491,7 @@ TEST_CASE("complete certifier: an escape far from the origin is reported in worl
     const double t = 0.44;
     certify::CertifyOptions opt;
     opt.criterion = kernel::Criterion::Complete;
-    const certify::Report rep = certify::certify_plan(one_step(spec, 1, dir, t), opt);
+    const certify::Report rep = certify::certify_plan(oracle::one_step_plan(spec, 1, dir, t), opt);
     REQUIRE(rep.steps.size() == 1);
     REQUIRE(rep.steps[0].witness);
     const certify::Witness& w = *rep.steps[0].witness;

@@ -144,6 +144,11 @@ class CompleteSlices {
   double clearance(const Vec2& tau, double theta) const;
   /// The object at (tau, theta) lies in the hole: the triangle of pair points winds around it.
   bool in_hole(const Vec2& tau, double theta) const;
+  /// Where the hole is deepest in [lo, hi]: the orientation of the largest jam margin, by golden
+  /// section (`iterations` steps, or until the bracket is narrower than 1e-15 rad; exact for a
+  /// margin unimodal there). Near a closing move's end the hole is a flat region of margins
+  /// ~1e-9 wide, and only its deepest point is of use to a certificate.
+  double deepest_hole(double lo, double hi, int iterations) const;
 
  private:
   std::vector<Vec2> poly_, normals_, diff_;  ///< P centred, its outward normals, P - P

@@ -22,10 +22,21 @@ struct CompleteMoveCheck {
   kernel::CompleteMotionEvent event;
 };
 
+/// What a move must show besides being caged the whole way.
+struct MoveDemand {
+  /// Caged this far beyond the move (relative to its length): a release or a translation move
+  /// keeps room for the next one.
+  double margin = 0.0;
+  /// Also sample the move for the object's hole vanishing (a squeeze: the disc pushes on after
+  /// the object is held) or thinning below a pinch before the end: closing moves, and every move
+  /// of a plan checked as written. Only with margin 0 and one reachable interval.
+  bool sample_squeezes = false;
+};
+
 /// Moving disc k straight from discs[k] to `to` with the object anywhere in `reach`: caged the
-/// whole way and `margin` (relative to the move's length) beyond it.
+/// whole way, and what `demand` asks for.
 CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2, 3>& discs,
-                                      const kernel::ReachableSet& reach, int k, const Vec2& to, double margin,
-                                      const Options& options);
+                                      const kernel::ReachableSet& reach, int k, const Vec2& to,
+                                      const MoveDemand& demand, const Options& options);
 
 }  // namespace ics::planner
