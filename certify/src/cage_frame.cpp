@@ -108,6 +108,28 @@ std::array<QPoint, 3> disc_centres(const io::SceneSpec& s) {
   return q;
 }
 
+std::array<QPoint, 3> disc_centres_rational(const Frame& f, const io::SceneSpec& s) {
+  if (s.discs) return disc_centres(s);
+  if (!s.grasp_at) throw io::InputError("discs", "missing field (give \"discs\" or \"grasp\")");
+  if (f.radius != Q(0) || rational(s.object_pose[2].text) != Q(0))
+    throw io::InputError("grasp", std::string("the complete criterion's exact path needs rational disc centres: a "
+                                              "\"grasp\" has them only for r = 0 at pose angle 0 (here ") +
+                                      (f.radius != Q(0) ? "r > 0: a square root" : "the cosine and sine of the angle") +
+                                      "); give \"discs\" instead (the scene in the plan `ics plan` writes has them)");
+  // A + t (B - A), shifted by the pose (angle 0).
+  const Q tx = rational(s.object_pose[0].text), ty = rational(s.object_pose[1].text);
+  const size_t n = f.vertices.size();
+  std::array<QPoint, 3> q;
+  for (int i = 0; i < 3; ++i) {
+    const int e = s.contact_edges[i];
+    const QPoint& A = f.vertices[e];
+    const QPoint& B = f.vertices[(e + 1) % n];
+    const Q at = rational((*s.grasp_at)[i].text);
+    q[i] = {A[0] + at * (B[0] - A[0]) + tx, A[1] + at * (B[1] - A[1]) + ty};
+  }
+  return q;
+}
+
 P2 expr(const QPoint& p) { return {Ex(p[0]), Ex(p[1])}; }
 
 

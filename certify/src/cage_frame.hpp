@@ -29,6 +29,9 @@ P2 expr(const QPoint& p);
 std::array<P2, 3> expr(const std::array<QPoint, 3>& q);
 /// The explicit disc centres as rationals (InputError for a `grasp` scene).
 std::array<QPoint, 3> disc_centres(const io::SceneSpec& scene);
+/// The disc centres as rationals: explicit ones, or a `grasp` scene's when r = 0 at pose angle 0
+/// (InputError otherwise, saying which irrational number stands in the way).
+std::array<QPoint, 3> disc_centres_rational(const Frame& f, const io::SceneSpec& scene);
 /// The disc centres as exact numbers: explicit ones, or a `grasp` scene's at pose angle 0
 /// (InputError otherwise: cos and sin of the angle are not exact numbers here).
 std::array<P2, 3> disc_centres_exact(const Frame& f, const io::SceneSpec& scene);

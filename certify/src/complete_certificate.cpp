@@ -40,7 +40,6 @@ NT cross(const V2<NT>& a, const V2<NT>& b) {
   return a[0] * b[1] - a[1] * b[0];
 }
 Q qcross(const QPoint& a, const QPoint& b) { return a[0] * b[1] - a[1] * b[0]; }
-Q qdot(const QPoint& a, const QPoint& b) { return a[0] * b[0] + a[1] * b[1]; }
 QPoint qsub(const QPoint& a, const QPoint& b) { return {a[0] - b[0], a[1] - b[1]}; }
 
 template <class NT>

@@ -732,7 +732,7 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
   const Body body = make_body(f.vertices, f.radius);
   const LocalFrame lf(world_pose, body);
   const exact::Pose3 pose = lf.local(world_pose);
-  std::array<QPoint, 3> q = exact::disc_centres(scene);
+  std::array<QPoint, 3> q = exact::disc_centres_rational(f, scene);
   for (QPoint& c : q) c = lf.local(c);
   const Q vx = exact::rational(dx.text), vy = exact::rational(dy.text);
   if (vx == Q(0) && vy == Q(0)) throw io::InputError("--dir", "direction must be a finite non-zero vector");

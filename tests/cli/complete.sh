@@ -47,7 +47,21 @@ assert c[\"criterion\"]==\"complete\" and c[\"event\"][\"kind\"]==\"opening\"
 lo,hi=map(F,c[\"interval\"]); v=F(e[\"max_ics\"])
 assert lo<=v<=hi and (hi-lo)/hi<1e-6, (lo,v,hi)" "$out" "$ex"'
 "$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --exact > /dev/null 2> "$tmp/err.txt"; st=$?
-ok '[ $st -eq 2 ] && grep -q "discs" "$tmp/err.txt"'
+ok '[ $st -eq 2 ] && grep -q "rational disc centres" "$tmp/err.txt" && [ $(wc -l < "$tmp/err.txt") -eq 1 ]'
+# A grasp with r = 0 at pose angle 0 has rational centres: the same bracket far from the origin
+# (the unit triangle's midpoint grasp at (1e6, 1e6), disc 1 along (0, 1), where the criteria
+# agree: it holds the paper's exact MaxICS of the same scene).
+cat > "$tmp/far-grasp.json" <<'JSON'
+{"polygon": [[0, 0], [1, 0], ["1/2", "0.8660254037844386"]], "disc_radius": 0, "object_pose": [1000000, 1000000, 0],
+ "grasp": {"edges": [0, 1, 2], "at": ["1/2", "1/2", "1/2"]}}
+JSON
+out=$("$ics" maxics "$tmp/far-grasp.json" --disc 1 --dir 0,1 --criterion complete --exact --json); st=$?
+ex=$("$ics" maxics "$tmp/far-grasp.json" --disc 1 --dir 0,1 --exact --json)
+ok '[ $st -eq 0 ] && $py -c "
+import json,sys; from fractions import Fraction as F
+c=json.loads(sys.argv[1]); e=json.loads(sys.argv[2])
+lo,hi=map(F,c[\"interval\"]); v=F(e[\"max_ics\"])
+assert lo<=v<=hi and (hi-lo)/hi<1e-6, (lo,v,hi)" "$out" "$ex"'
 
 # ics certify --criterion complete: a move inside the complete MaxICS but past the paper's one
 # (the unit triangle, r = 1/10, disc 1 along (0, 1): ICS 0.37564, complete 0.42848).
