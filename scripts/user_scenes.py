@@ -8,6 +8,10 @@ discs at home positions, offsets up to 1e6, scales 1e-3..1e3, goals up to 2 diam
 turned by up to pi. Every plan is certified by `ics plan` itself before it is written.
 
 Usage: scripts/user_scenes.py [ICS] [--random N] [--seed S] [--verbose] [--keep DIR]
+                              [--criterion ics|complete] [--timeout SECONDS]
+
+--criterion is passed to `ics plan` (complete: every move caged under the complete criterion,
+seconds per plan); a plan that takes longer than --timeout is reported as such.
 """
 import json
 import math
@@ -41,7 +45,7 @@ def fmt(v):
     return f"{v:.17g}"
 
 
-def scene_case(ics, tmp, name, poly, r, off, scale, move, turn, home, in_pose):
+def scene_case(ics, tmp, name, poly, r, off, scale, move, turn, home, in_pose, criterion="ics", timeout=None):
     """Writes the scene, plans with `ics plan --json`; returns a dict of the outcome."""
     po = 0 if in_pose else off
     pose = [off, off, 0] if in_pose else [0, 0, 0]
@@ -76,8 +80,11 @@ def scene_case(ics, tmp, name, poly, r, off, scale, move, turn, home, in_pose):
     tx = pose[0] + cx + move[0] * scale - (math.cos(turn) * cx - math.sin(turn) * cy)
     ty = pose[1] + cy + move[1] * scale - (math.sin(turn) * cx + math.cos(turn) * cy)
     out = os.path.join(tmp, name + "-plan.json")
-    p = subprocess.run([ics, "plan", path, "--goal", f"{fmt(tx)},{fmt(ty)},{fmt(turn)}", "-o", out, "--json",
-                        "--force"], capture_output=True, text=True)
+    try:
+        p = subprocess.run([ics, "plan", path, "--goal", f"{fmt(tx)},{fmt(ty)},{fmt(turn)}", "-o", out, "--json",
+                            "--force", "--criterion", criterion], capture_output=True, text=True, timeout=timeout)
+    except subprocess.TimeoutExpired:
+        return {"name": name, "status": f"not planned within {timeout:g} s"}
     if p.returncode != 0:
         return {"name": name, "status": f"exit {p.returncode}: {p.stderr.strip()[:200]}"}
     j = json.loads(p.stdout)
@@ -95,6 +102,9 @@ def main():
     rng = random.Random(seed)
     cases = []
     keep = args[args.index("--keep") + 1] if "--keep" in args else None
+    criterion = args[args.index("--criterion") + 1] if "--criterion" in args else "ics"
+    timeout = float(args[args.index("--timeout") + 1]) if "--timeout" in args else None
+    extra = {"criterion": criterion, "timeout": timeout}
     with tempfile.TemporaryDirectory() as tmp_dir:
         tmp = keep or tmp_dir
         os.makedirs(tmp, exist_ok=True)
@@ -103,12 +113,12 @@ def main():
             for scale in (1e-3, 1, 1e3):
                 for in_pose in (False, True):
                     cases.append(scene_case(ics, tmp, f"triangle-{off:g}-{scale:g}-{'pose' if in_pose else 'poly'}",
-                                            tri, 0.1, off, scale, (0.5, 0.2), 0.3, False, in_pose))
+                                            tri, 0.1, off, scale, (0.5, 0.2), 0.3, False, in_pose, **extra))
         for i in range(n_random):
             poly = convex_polygon(rng, rng.randint(3, 12))
             cases.append(scene_case(ics, tmp, f"random-{i}", poly, rng.choice([0, 0.05]), rng.choice([0, 1e3, 1e6]),
                                     rng.choice([1e-3, 1, 1e3]), (rng.uniform(-2, 2), rng.uniform(-2, 2)),
-                                    rng.uniform(-math.pi, math.pi), rng.random() < 0.4, rng.random() < 0.5))
+                                    rng.uniform(-math.pi, math.pi), rng.random() < 0.4, rng.random() < 0.5, **extra))
     planned = [c for c in cases if "moves" in c]
     certified = [c for c in planned if c["status"] == "certified"]
     for c in cases:

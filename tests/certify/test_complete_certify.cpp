@@ -74,6 +74,14 @@ io::SceneSpec midpoint_triangle_spec(bool rotated, const Frac& scale, const Frac
 
 double decimal(const std::string& s) { return std::stod(s); }
 
+/// A witness's escape path checked by sampling in scene `at` (tests/support/path_check.hpp), no
+/// point of the object moving more than 1e-3 diameters between samples.
+oracle::PathCheck sampled_path(const kernel::Scene& at, const certify::Witness& w) {
+  std::vector<kernel::Pose> path;
+  for (const auto& p : w.path) path.push_back({p[0], p[1], p[2]});
+  return oracle::check_path(at, path, 1e-3 * kernel::diameter(at.polygon));
+}
+
 }  // namespace
 
 TEST_CASE("complete bracket holds the exact ICS MaxICS where the criteria agree (unit triangle, midpoints), after exact similarities",
@@ -160,10 +168,8 @@ TEST_CASE("complete certifier: one-step plans just inside and just past the comp
       ++paths;
       kernel::Scene at = ks;
       at.discs[k] += w.s * 1.03 * m.max_ics * dir;
-      std::vector<kernel::Pose> path;
-      for (const auto& p : w.path) path.push_back({p[0], p[1], p[2]});
       const double d = kernel::diameter(ks.polygon);
-      const oracle::PathCheck pc = oracle::check_path(at, path, 1e-3 * d);
+      const oracle::PathCheck pc = sampled_path(at, w);
       CHECK(pc.min_clearance > -1e-12 * d);
       CHECK(pc.end_distance > 2.9 * d);
     }
@@ -300,9 +306,7 @@ TEST_CASE("complete certifier: an escape after certified steps is proven by foll
     at.discs[0] = {io::to_kernel(second.scene).discs[0].x(), io::to_kernel(second.scene).discs[0].y() - 0.02};
     at.discs[2] += 0.015 * Vec2(-1, -1).normalized();
     at.discs[1] = {w.disc_x, w.disc_y};
-    std::vector<kernel::Pose> path;
-    for (const auto& q : w.path) path.push_back({q[0], q[1], q[2]});
-    const oracle::PathCheck pc = oracle::check_path(at, path, 1e-3);
+    const oracle::PathCheck pc = sampled_path(at, w);  // the unit triangle: diameter 1
     CHECK(pc.min_clearance > -1e-12);
   }
 }
@@ -508,11 +512,9 @@ TEST_CASE("complete certifier: an escape far from the origin is reported in worl
     CHECK(w.path.front()[2] == ks.object_pose.theta);
     kernel::Scene at = ks;
     at.discs[1] = disc_at;
-    std::vector<kernel::Pose> path;
-    for (const auto& p : w.path) path.push_back({p[0], p[1], p[2]});
     const double d = kernel::diameter(ks.polygon);
-    const oracle::PathCheck pc = oracle::check_path(at, path, 1e-3 * d);
-    CHECK(pc.min_clearance > -1e-9 * d);
+    const oracle::PathCheck pc = sampled_path(at, w);
+    CHECK(pc.min_clearance > -1e-9 * d);  // the rounding of coordinates near 1e6: 1.2e-10
     CHECK(pc.end_distance > 2.9 * d);
   }
 }
