@@ -72,8 +72,8 @@ struct Slab {
 /// object's vertex mean at its pose, rounded to doubles (a binary rational: any origin will do,
 /// applied exactly). The question is invariant under translations; the intervals' and the
 /// proposals' rounding is not: at 1e6 a world coordinate's ulp (1.2e-10) is wider than a closing
-/// move's hole (~1e-9), and no box could be proven there. Reports (disc positions, escape paths)
-/// are translated back.
+/// move's hole (~1e-9), and no box could be proven there. What is reported (disc positions,
+/// escape paths) is computed in the user's coordinates (Prover::world_scene_at).
 struct LocalFrame {
   double ox = 0, oy = 0;
   QPoint origin{Q(0), Q(0)};
