@@ -12,6 +12,7 @@
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/complete_moves.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "int128_text.hpp"
 #include "one_step.hpp"
 #include "oracle.hpp"
 #include "path_check.hpp"
@@ -41,15 +42,9 @@ struct Frac {
   friend Frac operator+(const Frac& a, const Frac& b) { return {a.n * b.d + b.n * a.d, a.d * b.d}; }
   friend Frac operator-(const Frac& a, const Frac& b) { return {a.n * b.d - b.n * a.d, a.d * b.d}; }
   friend Frac operator*(const Frac& a, const Frac& b) { return {a.n * b.n, a.d * b.d}; }
-  static std::string str(i128 v) {
-    if (v == 0) return "0";
-    const bool neg = v < 0;
-    if (neg) v = -v;
-    std::string s;
-    while (v > 0) s.insert(s.begin(), static_cast<char>('0' + static_cast<int>(v % 10))), v /= 10;
-    return neg ? "-" + s : s;
+  std::string text() const {
+    return d == 1 ? oracle::int128_text(n) : oracle::int128_text(n) + "/" + oracle::int128_text(d);
   }
-  std::string text() const { return d == 1 ? str(n) : str(n) + "/" + str(d); }
   double value() const { return static_cast<double>(n) / static_cast<double>(d); }
 };
 io::Number number(const Frac& f) { return {f.text(), f.value()}; }

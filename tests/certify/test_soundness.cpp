@@ -6,6 +6,7 @@
 #include <random>
 
 #include "both_paths.hpp"
+#include "int128_text.hpp"
 #include "ics/certify/certify.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "oracle.hpp"
@@ -19,20 +20,12 @@ using i128 = __int128;
 constexpr double kPi = 3.14159265358979323846;
 constexpr long long kScale = 1000000000000LL;  // plans are snapped to a 1e-12 grid
 
-std::string to_string(i128 v) {
-  if (v == 0) return "0";
-  const bool neg = v < 0;
-  if (neg) v = -v;
-  std::string s;
-  while (v > 0) s.insert(s.begin(), static_cast<char>('0' + static_cast<int>(v % 10))), v /= 10;
-  return neg ? "-" + s : s;
-}
 /// An exact number: mantissa / denominator.
 struct Exact {
   i128 m = 0;
   i128 den = kScale;
   io::Number number() const {
-    const std::string t = to_string(m) + "/" + to_string(den);
+    const std::string t = oracle::int128_text(m) + "/" + oracle::int128_text(den);
     return io::Number{t, static_cast<double>(m) / static_cast<double>(den)};
   }
 };
