@@ -110,7 +110,7 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
       j["pose_warnings"].push_back({{"step", k}, {"outside_by_at_most", *rep.steps[k].pose_outside_bound},
                                     {"message", "the recorded object_pose is outside the exact cage after the step"}});
     if (strict_poses) j["strict_poses"] = poses_fail ? "failed" : "passed";
-    j["arithmetic"] = rep.criterion == k::Criterion::Complete
+    j["arithmetic"] = rep.criterion == k::Criterion::Complete && !rep.by_paper_certifier
                           ? "certificates on boxes of (theta, s): interval filter (CGAL::Interval_nt), then MPFI at 128 and 512 bits"
                       : rep.exact_only ? "exact (CORE::Expr, CGAL exact kernel, MPFI)"
                                        : "interval filter (CGAL::Interval_nt), then exact (CORE::Expr, CGAL exact kernel, MPFI)";

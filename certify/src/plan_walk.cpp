@@ -44,6 +44,8 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
                   : plan.criterion == "complete" ? kernel::Criterion::Complete
                                                  : kernel::Criterion::Ics;
   const bool complete = rep.criterion == kernel::Criterion::Complete;
+  // Set when the paper's criterion cages every step exactly but with zero margin somewhere.
+  std::optional<Report> ics_critical;
   if (complete && options.ics_first) {
     // An ICS region is inescapable: a plan the paper's criterion certifies (exactly) keeps the
     // object caged under the complete one too. Tried first: it is fast and exact, also where
@@ -55,14 +57,39 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
       Report by_ics = certify_plan(plan, ics);
       if (by_ics.verdict == Verdict::Certified) {  // positive ICS margins: positive complete ones
         by_ics.criterion = kernel::Criterion::Complete;
+        by_ics.by_paper_certifier = true;
         by_ics.note = "decided by the paper's criterion, exactly: an ICS region is inescapable";
         if (progress) progress(plan.steps.size(), plan.steps.size());
         return by_ics;
       }
+      if (by_ics.verdict == Verdict::Critical) ics_critical = std::move(by_ics);
     } catch (const io::InputError&) {
       // No ICS frame (contact normals that do not span) or no ICS cage at the start: the
       // complete certificates alone.
     }
+  }
+  if (ics_critical) {
+    // Caged at every instant (exactly, by the paper's criterion), with zero ICS margin at some
+    // step: a move that closes exactly onto immobilization, say, where the object's hole is a
+    // point under either criterion. The box certificates may show positive complete margins
+    // throughout (certified); where they cannot (they never prove a hole of zero size), the
+    // exact answer stands: caged, critical. Never refuted: that would contradict an exact cage.
+    CertifyOptions boxes = options;
+    boxes.ics_first = false;
+    boxes.escape_paths = false;
+    Report by_boxes = certify_plan(plan, boxes);
+    if (by_boxes.verdict == Verdict::Certified) return by_boxes;
+    Report& r = *ics_critical;
+    r.criterion = kernel::Criterion::Complete;
+    r.by_paper_certifier = true;
+    std::string steps;
+    for (const StepReport& st : r.steps)
+      if (st.verdict == Verdict::Critical) steps += (steps.empty() ? "" : ", ") + std::to_string(st.index);
+    r.note = "decided by the paper's criterion, exactly: caged at every instant (an ICS region is inescapable), "
+             "with zero margin " + (steps.empty() ? std::string("at the start") : "in step(s) " + steps) +
+             "; the complete criterion's certificates show no positive margin there";
+    if (progress) progress(plan.steps.size(), plan.steps.size());
+    return r;
   }
   const Frame f = make_frame(plan.scene, !complete);
   std::optional<StepFilter> filter;

@@ -513,3 +513,36 @@ TEST_CASE("complete certifier: an escape far from the origin is reported in worl
     CHECK(pc.end_distance > 2.9 * d);
   }
 }
+
+TEST_CASE("regression: a move closing exactly onto immobilization was refuted under the complete criterion",
+          "[certify][complete][regression]") {
+  // tests/cli/cases/plan-critical.json: disc 0 backs off, then returns exactly to the immobilizing
+  // grasp. The paper's exact certifier: caged with zero margin at the end (critical). The box
+  // certificates never prove a hole of zero size, so the complete criterion said `refuted`
+  // (unproven at s = 1) of a plan that cages the object at every instant, exactly.
+  const char* text = R"({"format": "ics-plan/1", "scene": {"polygon": [[0,0],[4,0],[1,3]], "disc_radius": 0,
+    "object_pose": [0,0,0], "discs": [[2,0],["2.5","1.5"],["0.5","1.5"]], "contact_edges": [0,1,2]},
+    "steps": [{"disc": 0, "to": [2, "-0.5"]}, {"disc": 0, "to": [2, 0]}]})";
+  const io::PlanSpec plan = io::parse_plan(io::parse_json(text));
+  certify::CertifyOptions ics;
+  ics.criterion = kernel::Criterion::Ics;
+  REQUIRE(certify::certify_plan(plan, ics).verdict == Verdict::Critical);
+  certify::CertifyOptions complete;
+  complete.criterion = kernel::Criterion::Complete;
+  const certify::Report rep = certify::certify_plan(plan, complete);
+  CHECK(rep.criterion == kernel::Criterion::Complete);
+  CHECK(rep.verdict == Verdict::Critical);
+  CHECK(rep.by_paper_certifier);
+  REQUIRE(rep.steps.size() == 2);
+  CHECK(rep.steps[0].verdict == Verdict::Certified);
+  CHECK(rep.steps[1].verdict == Verdict::Critical);
+  // The box certificates alone: the first step, not the closing one (a limit, not a refutation).
+  complete.ics_first = false;
+  complete.escape_paths = false;
+  complete.box_budget = 20000;
+  const certify::Report boxes = certify::certify_plan(plan, complete);
+  REQUIRE(boxes.steps.size() == 2);
+  CHECK(boxes.steps[0].verdict == Verdict::Certified);
+  REQUIRE(boxes.steps[1].witness);
+  CHECK(boxes.steps[1].witness->kind == "unproven");
+}

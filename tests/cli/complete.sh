@@ -63,6 +63,14 @@ c=json.loads(sys.argv[1]); e=json.loads(sys.argv[2])
 lo,hi=map(F,c[\"interval\"]); v=F(e[\"max_ics\"])
 assert lo<=v<=hi and (hi-lo)/hi<1e-6, (lo,v,hi)" "$out" "$ex"'
 
+# A move closing exactly onto immobilization: the paper's certifier says critical (exit 3), and
+# so does the complete criterion (decided by it; the box certificates cannot prove a point hole).
+"$ics" certify "$here/cases/plan-critical.json" --criterion complete --json > "$tmp/crit.json"; st=$?
+ok '[ $st -eq 3 ] && $py -c "
+import json,sys; r=json.load(open(sys.argv[1]))
+assert r[\"verdict\"]==\"critical\" and r[\"criterion\"]==\"complete\" and \"paper\" in r[\"note\"]
+assert r[\"arithmetic\"].startswith(\"interval filter\") or r[\"arithmetic\"].startswith(\"exact\")" "$tmp/crit.json"'
+
 # ics certify --criterion complete: a move inside the complete MaxICS but past the paper's one
 # (the unit triangle, r = 1/10, disc 1 along (0, 1): ICS 0.37564, complete 0.42848).
 cat > "$tmp/r10.json" <<'JSON'

@@ -90,6 +90,9 @@ struct Report {
   int filter_fallbacks = 0;  ///< of those, steps the filter tried first
   bool exact_only = false;   ///< the filter was off (CertifyOptions::exact_only)
   kernel::Criterion criterion = kernel::Criterion::Ics;  ///< the criterion that decided
+  /// Complete criterion: decided by the paper's exact certifier (an ICS region is inescapable),
+  /// not by the box certificates.
+  bool by_paper_certifier = false;
 };
 
 struct CertifyOptions {
