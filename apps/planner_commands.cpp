@@ -221,11 +221,32 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   o.slack = slack;
   o.progress = terminal_progress();
   double seconds = 0;
-  const pl::PlanResult r = timed_plan(spec, {g[0], g[1], g[2]}, o, &seconds);
+  pl::PlanResult r = timed_plan(spec, {g[0], g[1], g[2]}, o, &seconds);
   if (o.progress) std::fprintf(stderr, "\r%78s\r", "");
   require_solved(r);
-  const WrittenPlan w = certify_written(pl::to_plan_spec(r, spec), check);
+  WrittenPlan w = certify_written(pl::to_plan_spec(r, spec), check);
+  // A complete plan the exact certifier cannot certify (its box certificates resolve about 1e-9
+  // and cannot follow every change of a cage's shape): the paper's criterion's plan instead,
+  // which certifies exactly and cages the object under the complete criterion too. Said on
+  // standard error and in the JSON; nothing uncertified is written.
+  json fallback;
+  if (check && o.criterion == k::Criterion::Complete && w.report.verdict != certify::Verdict::Certified) {
+    pl::Options by_ics = o;
+    by_ics.criterion = k::Criterion::Ics;
+    double ics_seconds = 0;
+    pl::PlanResult ri = timed_plan(spec, {g[0], g[1], g[2]}, by_ics, &ics_seconds);
+    if (ri.status == pl::Status::Solved) {
+      WrittenPlan wi = certify_written(pl::to_plan_spec(ri, spec), true);
+      if (wi.report.verdict == certify::Verdict::Certified) {
+        fallback = {{"criterion", "complete"}, {"moves", r.plan.steps.size()}, {"reason", w.reason}};
+        std::fprintf(stderr, "ics: %s; the paper's criterion's plan is written instead (%zu moves against %zu)\n",
+                     w.reason.c_str(), ri.plan.steps.size(), r.plan.steps.size());
+        r = std::move(ri), w = std::move(wi), seconds += ics_seconds;
+      }
+    }
+  }
   json j = plan_summary(r, o.method, seconds);
+  if (!fallback.is_null()) j["fallback_from"] = fallback;
   j["plan"] = out;
   j["exact_verdict"] = check ? json(certify::to_string(w.report.verdict)) : json("not checked");
   if (check) j["certify_seconds"] = w.certify_seconds;

@@ -30,8 +30,10 @@ const std::vector<Instance>& instances() {
       if (!ics::oracle::random_immobilizing_grasp(rng, s, out.size() % 2 ? 0.0 : 0.03)) continue;
       const int k = static_cast<int>(rng() % 3);
       const Vec2 outward = -rotate(s.object_pose.theta, inward_normal(s.polygon, s.contact_edges[k]));
-      if (max_ics(s, k, rotate(A(rng), outward)).status != MaxIcsStatus::Ok) continue;
-      out.push_back({s, k, rotate(A(rng), outward)});
+      // One direction, drawn once: the one checked is the one benchmarked (they were two draws).
+      const Vec2 dir = rotate(A(rng), outward);
+      if (max_ics(s, k, dir).status != MaxIcsStatus::Ok) continue;
+      out.push_back({s, k, dir});
     }
     return out;
   }();

@@ -193,6 +193,32 @@ class Prover {
     return s;
   }
 
+  /// The slab with each end moved to the deepest jam near where it was (a grid over 0.3 rad on
+  /// either side, never into the hole interval around theta_ref): for when the guess's ends, in
+  /// the bands next to the object's hole, cannot be reached from the old ones through jammed
+  /// orientations, because another hole has opened between (a pentagon's band next to the
+  /// slab's end split off a hole of its own, and later gave way beside it).
+  std::optional<Slab> near_old_ends(const k::Scene& sc, const Slab& old, double theta_ref) const {
+    if (old.whole) return std::nullopt;
+    const k::CompleteCage c = k::hole_interval(sc, theta_ref);
+    if (c.status != k::CompleteStatus::Caged || c.whole_circle) return std::nullopt;
+    const k::CompleteSlices sl(sc);
+    auto deepest_in = [&](double lo, double hi, double& at) {
+      double best = INFINITY;
+      for (int i = 0; i <= 64; ++i) {
+        const double th = lo + (hi - lo) * i / 64, j = sl.jam_margin(th);
+        if (j < best) best = j, at = th;
+      }
+      return best < 0;
+    };
+    Slab s;
+    s.mid = 0.5 * (c.lo + c.hi);
+    if (!deepest_in(old.a - 0.3, std::min(old.a + 0.3, c.lo), s.a) ||
+        !deepest_in(std::max(old.b - 0.3, c.hi), old.b + 0.3, s.b) || !(s.b - s.a < 2 * M_PI - 4 * kArcPiece))
+      return std::nullopt;
+    return s;
+  }
+
   /// Where to look for the hole in a slab (floating point: a proposal): its middle when the hole
   /// is there, else the orientation of the largest jam margin on a grid over the slab (the hole
   /// moves inside a slab as the discs move: after a rotation cycle it is far from the middle).
@@ -378,16 +404,30 @@ class Prover {
  private:
   /// Beyond the hole's end (sigma: which way), the orientation within half a radian where the
   /// three C-obstacles overlap most (the jam margin is least), searched on a doubling grid.
-  static double deepest(const k::CompleteSlices& sl, double end, double sigma) {
+  /// With near_ends(): the first orientation of that grid where the jam is half as deep as its
+  /// deepest: closer to the hole, so that a hole opening later far inside the band stays outside
+  /// the slab.
+  double deepest(const k::CompleteSlices& sl, double end, double sigma) const {
     double best = end + sigma * 1e-9, best_v = INFINITY;
+    std::vector<std::pair<double, double>> grid;
     for (double w = 1e-7; w <= 0.5; w *= 2) {
       const double th = end + sigma * w;
       const double v = sl.jam_margin(th);
+      grid.push_back({th, v});
       if (v < best_v) best_v = v, best = th;
       if (v > 0 && best_v < 0) break;  // out of the band again
     }
+    if (near_ends_ && best_v < 0)
+      for (const auto& [th, v] : grid)
+        if (v <= 0.5 * best_v) return th;
     return best;
   }
+
+ public:
+  /// Slab ends proposed near the hole (see deepest) instead of where the jam is deepest.
+  bool near_ends_ = false;
+
+ private:
 
   Body body_;
   LocalFrame lf_;
@@ -423,30 +463,56 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
   pr.new_budget();
   double s = 0, len = 1;
   bool fresh = false;
+  // The ends of the pieces proven with the current slab since it was adopted, and the witness
+  // there: where a change of slab may be tried when it fails where the proof stopped.
+  struct Proven {
+    double s, witness;
+  };
+  std::vector<Proven> since{{0.0, witness}};
   while (s < 1) {
     const double s1 = std::min(1.0, s + len);
     if (pr.piece(m, slab, s, s1) && (s1 <= s_free || pr.hole_persists(m, slab, witness, std::max(s, s_free), s1))) {
       s = s1;
       len = std::min(1.0, 2 * len);
       fresh = false;
+      since.push_back({s, witness});
       continue;
     }
     if (!fresh) {
       // A new slab where the proof stopped; the jam must hold between the old ends and the new.
-      const std::optional<Slab> g = pr.guess(pr.scene_at(m, s), pr.hole_reference(pr.scene_at(m, s), slab));
-      if (g) {
+      const k::Scene here = pr.scene_at(m, s);
+      const double ref = pr.hole_reference(here, slab);
+      // The slab around the hole, else one whose ends stay near the old ones.
+      bool moved = false;
+      for (const std::optional<Slab>& g : {pr.guess(here, ref), pr.near_old_ends(here, slab, ref)}) {
+        if (!g || moved) continue;
         // An end that moves outwards keeps the old slab inside the new one (a merge across a band
         // that vanished, say): nothing to show. An end that moves inwards needs the jam between.
         // From the whole circle to a slab: the component could be anywhere; not shown.
-        const bool a_ok = g->whole || (!slab.whole && (g->a <= slab.a || pr.jam_arc(m, slab.a, g->a, s)));
-        const bool b_ok = a_ok && (g->whole || g->b >= slab.b || pr.jam_arc(m, g->b, slab.b, s));
-        if (a_ok && b_ok) {
+        auto moves_to = [&](double at) {
+          const bool a_ok = g->whole || (!slab.whole && (g->a <= slab.a || pr.jam_arc(m, slab.a, g->a, at)));
+          return a_ok && (g->whole || g->b >= slab.b || pr.jam_arc(m, g->b, slab.b, at));
+        };
+        // Where the proof stopped, else at an earlier end of a proven piece (latest first): a
+        // band near an old end may have opened into a hole of its own before the end failed,
+        // and the arc between the old end and the new is jammed only before that.
+        std::optional<Proven> at;
+        for (size_t j = since.size(); j-- > 0 && since.size() - j <= 16;)
+          if (moves_to(since[j].s)) {
+            at = since[j];
+            break;
+          }
+        if (at) {
+          len = std::max(len, s - at->s);
+          s = at->s;
+          witness = at->witness;
           slab = *g;
-          fresh = true;
-          continue;
+          since = {*at};
+          moved = true;
         }
       }
       fresh = true;
+      if (moved) continue;
     }
     len /= 2;
     if (len < 1e-9 || pr.boxes > pr.budget_end) {
@@ -619,14 +685,17 @@ std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, cons
 
 }  // namespace
 
-void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
-                         Report& rep, const CertifyOptions& options) {
+namespace {
+/// The walk over the caged steps with one policy for the slabs' ends (Prover::near_ends_).
+void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
+                      Report& rep, const CertifyOptions& options, bool near_ends) {
   const exact::Pose3 world_pose = exact::pose_of(plan.scene.object_pose);
   const Body body = make_body(f.vertices, f.radius);
   const LocalFrame lf(world_pose, body);
   const exact::Pose3 pose = lf.local(world_pose);
   for (QPoint& c : q) c = lf.local(c);
   Prover pr(plan.scene, body, lf, pose, q, options.exact_only, options.box_budget);
+  pr.near_ends_ = near_ends;
   const double theta0 = plan.scene.object_pose[2].value;
   Motion still;
   still.q = q;
@@ -723,6 +792,30 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     rep.steps.push_back(sr);
     if (options.progress) options.progress(i + 1, plan.steps.size());
   }
+}
+
+/// Steps certified before the first failure (all of them when none failed).
+size_t proven_steps(const Report& rep) {
+  return rep.first_failure ? static_cast<size_t>(*rep.first_failure) : rep.steps.size();
+}
+}  // namespace
+
+void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::array<QPoint, 3> q, size_t first,
+                         Report& rep, const CertifyOptions& options) {
+  const Report before = rep;
+  walk_caged_steps(plan, f, q, first, rep, options, false);
+  if (rep.verdict != Verdict::Refuted || rep.start == Verdict::Refuted) return;
+  const StepReport& failed = rep.steps[*rep.first_failure];
+  if (failed.witness && failed.witness->kind == "escape") return;  // proven: nothing to add
+  // Unproven: the slabs' ends may have been chosen where a hole opened later, between them and
+  // the object's (no transition to a slab without it is then jammed); the walk once more with
+  // the ends nearer the hole, kept if it gets further.
+  Report again = before;
+  walk_caged_steps(plan, f, q, first, again, options, true);
+  if (proven_steps(again) > proven_steps(rep) ||
+      (again.verdict == Verdict::Refuted && proven_steps(again) == proven_steps(rep) &&
+       again.steps[*again.first_failure].witness && again.steps[*again.first_failure].witness->kind == "escape"))
+    rep = again;
 }
 
 ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy) {

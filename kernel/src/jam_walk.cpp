@@ -45,6 +45,30 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
     }
     return found(b, fb, fit_b);
   };
+  // A secant probe far past the Lipschitz step brackets a crossing, not necessarily the first:
+  // near a hole's peak the secant slope is small and the probe can land past a whole jam band
+  // and the next hole (a pentagon's hole interval was reported across a band 0.02 deep and
+  // 0.47 rad wide, merged with the next hole). The crossing found is checked against samples
+  // before it, 8 per bracket, and the bracket moved to the first sample at or below the level.
+  auto first_of = [&](double a, double fa, double b, double fb, OffsetFit fit_b) {
+    JamWalk found_w = bracketed(a, fa, b, fb, fit_b);
+    for (int round = 0; round < 8; ++round) {
+      const double c = found_w.t;
+      if ((c - a) * lj <= 4 * (fa - level)) break;  // within four Lipschitz steps of a: near enough
+      bool earlier = false;
+      for (int i = 1; i < 8 && !earlier; ++i) {
+        const double x = a + (c - a) * i / 8;
+        OffsetFit fx;
+        const double vx = g(x, &fx);
+        if (vx - level <= eta) {
+          found_w = bracketed(a, fa, x, vx, fx);
+          earlier = true;
+        }
+      }
+      if (!earlier) break;
+    }
+    return found_w;
+  };
   double t = 0, prev_t = NAN, prev_v = NAN, crawl = 0;
   for (int guard = 0; guard < 1000000; ++guard) {
     OffsetFit fit;
@@ -61,7 +85,7 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
       if (guess > step && t + guess <= length) {
         OffsetFit f2;
         const double v2 = g(t + guess, &f2);
-        if (v2 - level <= eta) return bracketed(t, v, t + guess, v2, f2);
+        if (v2 - level <= eta) return first_of(t, v, t + guess, v2, f2);
       }
     }
     if (step < 1e-6 && length - t > step) {

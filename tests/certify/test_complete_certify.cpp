@@ -546,3 +546,18 @@ TEST_CASE("regression: a move closing exactly onto immobilization was refuted un
   REQUIRE(boxes.steps[1].witness);
   CHECK(boxes.steps[1].witness->kind == "unproven");
 }
+
+TEST_CASE("regression: a random heptagon's complete plan was unproven where a hole opened near a slab's end",
+          "[certify][complete][regression]") {
+  // scripts/user_scenes.py --criterion complete, random-4: a heptagon at 1e6, scale 1e3, r = 50;
+  // 57 moves. Step 10 was `unproven` at s = 0.894: the slab's lower end sat in a band that split
+  // off a hole of its own, and the slab around the object's hole could not be reached from it
+  // through jammed orientations at the s where the old end failed (only earlier: the change of
+  // slab is now also tried at the ends of the pieces proven before), and the kernel's scan had
+  // proposed slabs across two holes (tests/kernel: the scan that jumped a band).
+  const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) + "/random-complete-plan-r4.json");
+  REQUIRE(plan.steps.size() == 57);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.criterion == kernel::Criterion::Complete);
+  CHECK(rep.verdict == Verdict::Certified);
+}

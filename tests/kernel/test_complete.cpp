@@ -296,3 +296,35 @@ TEST_CASE("complete MaxICS: the same after rigid motions and scalings of the sce
       CHECK(m.event.kind == ref.event.kind);
     }
 }
+
+TEST_CASE("regression: the hole interval's scan jumped over a jam band and merged two holes", "[complete][regression]") {
+  // A pentagon (r = 0.05) during a rotation cycle of `ics plan --criterion complete`: the
+  // object's hole is [0.173, 0.630], a second hole [-0.416, -0.315] lies past a band 0.47 rad
+  // wide and 0.021 deep. From 0.4028 (near the hole's peak, where the jam margin is flat) the
+  // walk's secant probe landed past the band and the next hole; the bracket it formed held
+  // three crossings, and the interval was reported as [-0.416, 0.630].
+  kernel::Scene s;
+  s.polygon = {{-0.59041811101198061, -0.36492135192604797}, {0.48384320225070088, -0.53853936899576271},
+               {0.95831304504211845, 0.083730156508185244}, {0.52112119659730483, 0.83723956318850923},
+               {-0.023963433223937007, 0.62246354593941922}};
+  s.disc_radius = 0.050000000000000003;
+  s.object_pose = {1000.0, 1000.0, 0.0};
+  s.contact_edges = {0, 2, 4};
+  s.discs = {Vec2(1000.4701551885167, 999.39443860890378), Vec2(1000.5801747913396, 1000.614766956737),
+             Vec2(999.71591518743355, 1000.2695256579927)};
+  const kernel::CompleteSlices sl(s);
+  for (double from : {0.4028, 0.4, 0.3, 0.55}) {
+    INFO("scan from " << from);
+    const kernel::CompleteCage c = kernel::hole_interval(s, from);
+    REQUIRE(c.caged());
+    // The oracle: the jam margin on a grid of the reported interval (no common point anywhere
+    // inside it), and just past each end (a jam there).
+    double least = INFINITY;
+    for (int i = 0; i <= 2000; ++i) least = std::min(least, sl.jam_margin(c.lo + (c.hi - c.lo) * i / 2000));
+    CHECK(least > -1e-9);
+    CHECK(sl.jam_margin(c.lo - 1e-3) < 0);
+    CHECK(sl.jam_margin(c.hi + 1e-3) < 0);
+    CHECK(c.lo == Approx(0.173107).margin(1e-5));
+    CHECK(c.hi == Approx(0.629848).margin(1e-5));
+  }
+}
