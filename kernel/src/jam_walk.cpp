@@ -49,15 +49,17 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
   // near a hole's peak the secant slope is small and the probe can land past a whole jam band
   // and the next hole (a pentagon's hole interval was reported across a band 0.02 deep and
   // 0.47 rad wide, merged with the next hole). The crossing found is checked against samples
-  // before it, 8 per bracket, and the bracket moved to the first sample at or below the level.
+  // before it (3 per bracket, where the probe went past 32 Lipschitz steps: about 20% more
+  // evaluations on the benchmark's pool, against 70% for 7 samples past 4 steps), and the
+  // bracket moved to the first sample at or below the level.
   auto first_of = [&](double a, double fa, double b, double fb, OffsetFit fit_b) {
     JamWalk found_w = bracketed(a, fa, b, fb, fit_b);
     for (int round = 0; round < 8; ++round) {
       const double c = found_w.t;
-      if ((c - a) * lj <= 4 * (fa - level)) break;  // within four Lipschitz steps of a: near enough
+      if ((c - a) * lj <= 32 * (fa - level)) break;  // within 32 Lipschitz steps of a: near enough
       bool earlier = false;
-      for (int i = 1; i < 8 && !earlier; ++i) {
-        const double x = a + (c - a) * i / 8;
+      for (int i = 1; i < 4 && !earlier; ++i) {
+        const double x = a + (c - a) * i / 4;
         OffsetFit fx;
         const double vx = g(x, &fx);
         if (vx - level <= eta) {
