@@ -484,8 +484,9 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       const double ref = pr.hole_reference(here, slab);
       // The slab around the hole, else one whose ends stay near the old ones.
       bool moved = false;
-      for (const std::optional<Slab>& g : {pr.guess(here, ref), pr.near_old_ends(here, slab, ref)}) {
-        if (!g || moved) continue;
+      for (int candidate = 0; candidate < 2 && !moved; ++candidate) {
+        const std::optional<Slab> g = candidate == 0 ? pr.guess(here, ref) : pr.near_old_ends(here, slab, ref);
+        if (!g) continue;
         // An end that moves outwards keeps the old slab inside the new one (a merge across a band
         // that vanished, say): nothing to show. An end that moves inwards needs the jam between.
         // From the whole circle to a slab: the component could be anywhere; not shown.
