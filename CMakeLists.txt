@@ -40,6 +40,7 @@ add_subdirectory(kernel)
 add_subdirectory(io)
 add_subdirectory(planner)
 add_subdirectory(certify)
+add_subdirectory(pipeline)
 add_subdirectory(view)
 add_subdirectory(figures)
 add_subdirectory(bench)
@@ -65,13 +66,13 @@ if(ICS_BUILD_BENCHMARKS AND ICS_BUILD_TESTS)
 endif()
 
 # `cmake --install build --prefix P`: the libraries, their public headers, the tool, and a CMake
-# package (find_package(ics) gives ics::kernel, ics::io, ics::planner, ics::certify, ics::view,
-# ics::figures).
+# package (find_package(ics) gives ics::kernel, ics::io, ics::planner, ics::certify, ics::pipeline,
+# ics::view, ics::figures).
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS ics_kernel ics_io ics_planner ics_certify ics_view ics_figures EXPORT icsTargets
+install(TARGETS ics_kernel ics_io ics_planner ics_certify ics_pipeline ics_view ics_figures EXPORT icsTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(module kernel io planner certify view figures)
+foreach(module kernel io planner certify pipeline view figures)
   install(DIRECTORY ${module}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endforeach()
 if(ICS_BUILD_APPS)

@@ -12,6 +12,7 @@
 #include "ics/io/error.hpp"
 #include "ics/io/plan_io.hpp"
 #include "ics/io/scene_io.hpp"
+#include "ics/pipeline/certified_plan.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "ics/view/viewer.hpp"
 #include "ics/figures/plan_pictures.hpp"
@@ -123,53 +124,25 @@ void add_pictures(Outputs& out, const pl::PlanResult& local, const io::PlanSpec&
                                  title));
 }
 
-pl::PlanResult timed_plan(const io::SceneSpec& s, const std::array<io::Number, 3>& goal, const pl::Options& o,
-                          double* seconds) {
-  const auto t0 = std::chrono::steady_clock::now();
-  pl::PlanResult r = pl::plan_scene(s, goal, o);
-  *seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return r;
+/// The app's progress line around the pipeline's certification of a plan as written.
+std::function<void(size_t, size_t)> certify_progress() {
+  const auto progress = terminal_progress();
+  if (!progress) return {};
+  return [progress](size_t done, size_t total) {
+    progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
+  };
 }
 
-/// The exact verdict of a plan as it will be read back from its file.
-struct WrittenPlan {
-  std::string text;
-  certify::Report report;
-  double certify_seconds = 0;
-  std::string reason;  ///< one line naming the first failing step, when not certified
-};
-WrittenPlan certify_written(const io::PlanSpec& plan, bool run_certifier) {
-  WrittenPlan w;
-  w.text = io::plan_to_json(plan) + "\n";
-  if (!run_certifier) return w;
-  const io::PlanSpec written = io::parse_plan(io::parse_json(w.text));
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto progress = terminal_progress();
-  try {
-    w.report = certify::certify_plan(written, progress ? [&](size_t done, size_t total) {
-      progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
-    } : std::function<void(size_t, size_t)>());
-  } catch (const io::InputError& e) {
-    // The certifier refuses the plan as a whole (it does not start caged): not certified.
-    w.report.verdict = certify::Verdict::Refuted;
-    w.reason = std::string("the planned plan is refused by the exact certifier: ") + e.what();
-    return w;
-  }
-  if (progress) std::fprintf(stderr, "\r%78s\r", "");
-  w.certify_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (w.report.verdict == certify::Verdict::Certified) return w;
-  const certify::Report& r = w.report;
-  std::string where = "the start";
-  for (const auto& st : r.steps)
-    if (st.verdict != certify::Verdict::Certified) {
-      where = "step " + std::to_string(st.index) + " (" + written.steps[st.index].label + ")";
-      if (st.witness) where += ": " + st.witness->kind;
-      break;
-    }
-  if (r.start != certify::Verdict::Certified && (!r.first_failure || r.start == certify::Verdict::Refuted))
-    where = "the start of the caged steps" + std::string(r.start_witness ? ": " + r.start_witness->kind : "");
-  w.reason = std::string("the planned plan is ") + certify::to_string(r.verdict) + " by the exact certifier at " + where;
-  return w;
+/// One plan through the pipeline (planned, written, certified as written), its lines cleared.
+pipeline::CertifiedPlan run_pipeline(const io::SceneSpec& s, const std::array<io::Number, 3>& goal,
+                                     const pl::Options& o, bool check, bool fall_back) {
+  pipeline::PipelineOptions po;
+  po.certify = check;
+  po.fall_back = fall_back;
+  po.certify_progress = certify_progress();
+  pipeline::CertifiedPlan c = pipeline::plan_certified(s, goal, o, po);
+  if (o.progress || po.certify_progress) std::fprintf(stderr, "\r%78s\r", "");
+  return c;
 }
 
 constexpr int kNotCertifiedStatus = 5;
@@ -220,31 +193,20 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   o.max_moves = max_moves;
   o.slack = slack;
   o.progress = terminal_progress();
-  double seconds = 0;
-  pl::PlanResult r = timed_plan(spec, {g[0], g[1], g[2]}, o, &seconds);
-  if (o.progress) std::fprintf(stderr, "\r%78s\r", "");
-  require_solved(r);
-  WrittenPlan w = certify_written(pl::to_plan_spec(r, spec), check);
-  // A complete plan the exact certifier cannot certify (its box certificates resolve about 1e-9
-  // and cannot follow every change of a cage's shape): the paper's criterion's plan instead,
-  // which certifies exactly and cages the object under the complete criterion too. Said on
-  // standard error and in the JSON; nothing uncertified is written.
+  pipeline::CertifiedPlan c = run_pipeline(spec, {g[0], g[1], g[2]}, o, check, true);
+  // Under the complete criterion, a plan not planned or not certified is replaced by the paper's
+  // criterion's (said on standard error and in the JSON); nothing uncertified is written.
+  if (c.fallback_from)
+    std::fprintf(stderr, "ics: %s; the paper's criterion's plan is written instead (%zu moves%s)\n",
+                 c.fallback_from->reason.c_str(), c.result.plan.steps.size(),
+                 c.fallback_from->moves ? (" against " + std::to_string(c.fallback_from->moves)).c_str() : "");
+  require_solved(c.result);
+  const pl::PlanResult& r = c.result;
+  const pipeline::WrittenPlan& w = c.written;
+  const double seconds = c.plan_seconds;
   json fallback;
-  if (check && o.criterion == k::Criterion::Complete && w.report.verdict != certify::Verdict::Certified) {
-    pl::Options by_ics = o;
-    by_ics.criterion = k::Criterion::Ics;
-    double ics_seconds = 0;
-    pl::PlanResult ri = timed_plan(spec, {g[0], g[1], g[2]}, by_ics, &ics_seconds);
-    if (ri.status == pl::Status::Solved) {
-      WrittenPlan wi = certify_written(pl::to_plan_spec(ri, spec), true);
-      if (wi.report.verdict == certify::Verdict::Certified) {
-        fallback = {{"criterion", "complete"}, {"moves", r.plan.steps.size()}, {"reason", w.reason}};
-        std::fprintf(stderr, "ics: %s; the paper's criterion's plan is written instead (%zu moves against %zu)\n",
-                     w.reason.c_str(), ri.plan.steps.size(), r.plan.steps.size());
-        r = std::move(ri), w = std::move(wi), seconds += ics_seconds;
-      }
-    }
-  }
+  if (c.fallback_from)
+    fallback = {{"criterion", "complete"}, {"moves", c.fallback_from->moves}, {"reason", c.fallback_from->reason}};
   json j = plan_summary(r, o.method, seconds);
   if (!fallback.is_null()) j["fallback_from"] = fallback;
   j["plan"] = out;
@@ -312,13 +274,14 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
   for (pl::Method m : {pl::Method::Paper, pl::Method::Direct}) {
     pl::Options o;
     o.method = m;
-    double seconds = 0;
-    const pl::PlanResult r = timed_plan(s, goal, o, &seconds);
-    require_solved(r);
-    methods[pl::to_string(m)] = plan_summary(r, m, seconds);
     // Both verdicts of the plan as written: exact and floating point. A plan the exact
     // certifier does not certify is not written.
-    const WrittenPlan w = certify_written(pl::to_plan_spec(r, s), true);
+    const pipeline::CertifiedPlan c = run_pipeline(s, goal, o, true, false);
+    require_solved(c.result);
+    const pl::PlanResult& r = c.result;
+    const double seconds = c.plan_seconds;
+    const pipeline::WrittenPlan& w = c.written;
+    methods[pl::to_string(m)] = plan_summary(r, m, seconds);
     if (w.report.verdict != certify::Verdict::Certified) {
       std::fprintf(stderr, "ics: demo (method %s): %s\n", pl::to_string(m), w.reason.c_str());
       return kNotCertifiedStatus;
@@ -333,12 +296,12 @@ int run_demo(const std::string& out_dir, double radius, const std::string& metho
     // The direct method with the complete criterion (seconds, not milliseconds): a third column.
     pl::Options o;
     o.criterion = k::Criterion::Complete;
-    double seconds = 0;
-    const pl::PlanResult r = timed_plan(s, goal, o, &seconds);
-    require_solved(r);
+    // No fallback here: the column shows the complete criterion's own plan, or the demo fails.
+    const pipeline::CertifiedPlan cp = run_pipeline(s, goal, o, true, false);
+    require_solved(cp.result);
+    const pipeline::WrittenPlan& w = cp.written;
     json& c = methods["direct-complete"];
-    c = plan_summary(r, pl::Method::Direct, seconds);
-    const WrittenPlan w = certify_written(pl::to_plan_spec(r, s), true);
+    c = plan_summary(cp.result, pl::Method::Direct, cp.plan_seconds);
     if (w.report.verdict != certify::Verdict::Certified) {
       std::fprintf(stderr, "ics: demo (method direct, complete criterion): %s\n", w.reason.c_str());
       return kNotCertifiedStatus;

@@ -80,8 +80,8 @@ CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2,
   out.event = r.event;
   out.caged = r.status == k::MaxIcsStatus::Ok && r.event.kind == k::CompleteMotionEvent::Kind::Limit &&
               !r.reach.intervals.empty();
-  if (out.caged && demand.sample_squeezes && demand.margin == 0.0 && r.reach.intervals.size() == 1) {
-    // The hole must not vanish on the way.
+  if (out.caged && demand.sample_squeezes && r.reach.intervals.size() == 1) {
+    // The hole must not vanish on the way (sampled over the move itself, not its margin).
     const double tol = std::max(o.overlap_tolerance * diam, k::scene_rounding(s));
     const double pinch = 0.05 * o.slack * diam;
     if (squeezes(s, disc, to, 0.5 * (reach.intervals[0][0] + reach.intervals[0][1]), tol, pinch)) {

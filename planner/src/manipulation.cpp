@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 #include <thread>
 
+#include "ics/io/error.hpp"
+#include "ics/io/number.hpp"
 #include "ics/kernel/cage.hpp"
 #include "ics/planner/plan_check.hpp"
 #include "ics/planner/rigid_cycle.hpp"
@@ -486,6 +489,20 @@ PlanResult plan_manipulation(const Scene& scene, const Pose& goal, const Options
 }
 
 PlanResult plan_scene(const io::SceneSpec& spec, const std::array<io::Number, 3>& goal, Options o) {
+  // The goal's texts are converted exactly: each must be a number as io::parse_number reads it
+  // (a Number built by hand with "nan" or a value that disagrees with its text is bad input).
+  for (const io::Number& g : goal) {
+    std::optional<io::Number> read;
+    try {
+      read = io::parse_number(g.text, "goal");
+    } catch (const io::InputError&) {
+    }
+    if (!read || read->value != g.value) {
+      PlanResult bad;
+      bad.message = "goal: \"" + g.text + "\" is not a finite number written as its value";
+      return bad;
+    }
+  }
   const PlanFrame pf = PlanFrame::of_scene(spec);
   Scene local = pf.local_scene(spec);
   if (spec.grasp_at && !spec.discs) {

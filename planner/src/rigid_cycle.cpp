@@ -99,7 +99,7 @@ CycleMoves complete_cycle(const k::CageFrame& f, const Scene& s, const std::arra
   closing.complete_jam_depth = 0.0;
   for (const Planned& p : moves) {
     const CompleteMoveCheck m =
-        check_move_complete(s, q, *reach, p.disc, p.target, {p.closing ? 0.0 : o.safety, p.closing},
+        check_move_complete(s, q, *reach, p.disc, p.target, {p.closing ? 0.0 : o.safety, true},
                             p.closing ? closing : o);
     if (!m.caged) return out;
     reach = m.after;

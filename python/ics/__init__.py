@@ -10,7 +10,8 @@ The API mirrors the ``ics`` tool::
     report = plan.certify()
     plan.save("plan.json")
 
-Bad input raises ``ics.InputError`` (a ValueError) whose ``field`` names the culprit. Long calls
+Bad input raises ``ics.InputError`` (a ValueError) whose ``field`` names the culprit; a plan the
+exact certifier does not certify raises ``ics.NotCertified`` (its ``plan`` and ``reason``). Long calls
 release the GIL, so threads certify in parallel.
 """
 import json as _json
@@ -20,7 +21,17 @@ from fractions import Fraction as _Fraction
 from ._ics import InputError, version as __version__
 from . import _ics
 
-__all__ = ["Scene", "Plan", "Report", "InputError", "grasps", "plan", "explain", "certify_files", "__version__"]
+__all__ = ["Scene", "Plan", "Report", "InputError", "NotCertified", "grasps", "plan", "explain", "certify_files", "__version__"]
+
+
+class NotCertified(Exception):
+    """ics.plan made a plan the exact certifier does not certify as written (`ics plan` writes
+    nothing then and exits 5): `plan` is that plan, `reason` names its first failing step."""
+
+    def __init__(self, plan, reason):
+        super().__init__(reason)
+        self.plan = plan
+        self.reason = reason
 
 
 def _text_of(source, kind):
@@ -130,13 +141,21 @@ def grasps(scene, top=5):
     return _as_scene(scene)._core.grasps(top)
 
 
-def plan(scene, goal, method="direct", max_moves=20000, criterion="ics"):
+def plan(scene, goal, method="direct", max_moves=20000, criterion="ics", certify=True):
     """Capture (from home positions), rotation and translation to `goal` = (x, y, theta).
 
     criterion: "ics" (the paper's) or "complete" (every move caged under the complete criterion:
     longer moves, planning in seconds to a minute; the plan names its criterion).
+    certify: as `ics plan` does, the plan is certified exactly as it will be written (summary:
+    exact_verdict, certify_seconds); one that is not certified raises NotCertified. Under the
+    complete criterion, a plan not planned or not certified is replaced by the paper's criterion's
+    plan when that certifies (summary["fallback_from"] says so: moves, reason).
+    certify=False: the plan as planned, unchecked, and no fallback.
     """
-    return Plan(_as_scene(scene)._core.plan([_exact_text(g) for g in goal], method, max_moves, criterion))
+    p = Plan(_as_scene(scene)._core.plan([_exact_text(g) for g in goal], method, max_moves, criterion, certify))
+    if certify and p.summary["exact_verdict"] != "certified":
+        raise NotCertified(p, p.summary.get("reason", p.summary["exact_verdict"]))
+    return p
 
 
 def explain(source):

@@ -18,6 +18,7 @@
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/escape.hpp"
 #include "ics/kernel/max_ics.hpp"
+#include "ics/pipeline/certified_plan.hpp"
 #include "ics/planner/frame.hpp"
 #include "ics/planner/grasp.hpp"
 #include "ics/planner/manipulation.hpp"
@@ -27,6 +28,7 @@ namespace k = ics::kernel;
 namespace io = ics::io;
 namespace pl = ics::planner;
 namespace ce = ics::certify;
+namespace pipeline = ics::pipeline;
 using namespace pybind11::literals;
 
 namespace {
@@ -201,7 +203,7 @@ py::list grasps(const PyScene& s, int top) {
 }
 
 PyPlan plan(const PyScene& s, const std::vector<std::string>& goal, const std::string& method, int max_moves,
-            const std::string& criterion) {
+            const std::string& criterion, bool certify) {
   if (goal.size() != 3) throw io::InputError("goal", "expected (x, y, theta)");
   pl::Options o;
   if (method == "paper") o.method = pl::Method::Paper;
@@ -215,16 +217,28 @@ PyPlan plan(const PyScene& s, const std::vector<std::string>& goal, const std::s
   o.max_moves = max_moves;
   const std::array<io::Number, 3> g{io::parse_number(goal[0], "goal"), io::parse_number(goal[1], "goal"),
                                     io::parse_number(goal[2], "goal")};
-  pl::PlanResult r;
+  // As `ics plan` does: planned, written, certified as written; under the complete criterion the
+  // paper's plan where the complete one is not planned or not certified.
+  pipeline::CertifiedPlan c;
   {
     py::gil_scoped_release release;
-    r = pl::plan_scene(s.spec, g, o);
+    pipeline::PipelineOptions po;
+    po.certify = certify;
+    c = pipeline::plan_certified(s.spec, g, o, po);
   }
+  const pl::PlanResult& r = c.result;
   if (r.status != pl::Status::Solved) throw io::InputError("goal", std::string(pl::to_string(r.status)) + ": " + r.message);
   PyPlan p{pl::to_plan_spec(r, s.spec), {}};
   p.summary = py::dict("moves"_a = r.plan.steps.size(), "captured"_a = r.captured,
                        "translation_cycles"_a = r.translation_cycles, "rotation_cycles"_a = r.rotation_cycles,
-                       "method"_a = pl::to_string(o.method), "criterion"_a = k::to_string(o.criterion));
+                       "method"_a = pl::to_string(o.method), "criterion"_a = k::to_string(r.criterion),
+                       "plan_seconds"_a = c.plan_seconds,
+                       "exact_verdict"_a = certify ? ce::to_string(c.written.report.verdict) : "not checked");
+  if (certify) p.summary["certify_seconds"] = c.written.certify_seconds;
+  if (!c.written.reason.empty()) p.summary["reason"] = c.written.reason;
+  if (c.fallback_from)
+    p.summary["fallback_from"] = py::dict("criterion"_a = "complete", "moves"_a = c.fallback_from->moves,
+                                          "reason"_a = c.fallback_from->reason);
   return p;
 }
 
@@ -330,7 +344,8 @@ PYBIND11_MODULE(_ics, m) {
       .def("caged", &caged)
       .def("escape", &escape)
       .def("grasps", &grasps, "top"_a = 5)
-      .def("plan", &plan, "goal"_a, "method"_a = "direct", "max_moves"_a = 20000, "criterion"_a = "ics");
+      .def("plan", &plan, "goal"_a, "method"_a = "direct", "max_moves"_a = 20000, "criterion"_a = "ics",
+           "certify"_a = true);
   py::class_<PyPlan>(m, "PlanCore")
       .def_static("from_text", [](const std::string& t) { return PyPlan{plan_from_text(t), {}}; })
       .def_static("from_path", [](const std::string& p) { return PyPlan{io::load_plan(p), {}}; })

@@ -134,6 +134,11 @@ def test_grasps_plan_certify_save():
     assert 1 <= len(g) <= 3 and len(g[0]["edges"]) == 3
     p = ics.plan(os.path.join(DATA, "paper-triangle-grasp-r0.05.json"), goal=(0.5, 0.2, 0.3))
     assert len(p) == p.summary["moves"] > 0
+    # Certified as written by ics.plan itself (as `ics plan` does), and not when asked not to.
+    assert p.summary["exact_verdict"] == "certified" and "fallback_from" not in p.summary
+    unchecked = ics.plan(os.path.join(DATA, "paper-triangle-grasp-r0.05.json"), goal=(0.5, 0.2, 0.3), certify=False)
+    assert unchecked.summary["exact_verdict"] == "not checked" and "certify_seconds" not in unchecked.summary
+    assert unchecked.to_dict() == p.to_dict()
     r = p.certify()
     assert r.verdict == "certified" and len(r.steps) == len(p)
     assert all(st["verdict"] in ("certified", "critical") for st in r.steps)

@@ -119,3 +119,16 @@ TEST_CASE("planner bad input: invalid scene, non-finite goal, impossible capture
   CHECK(r.status == Status::Infeasible);
   CHECK_THAT(r.message, Catch::Contains("parallel"));
 }
+
+TEST_CASE("regression: plan_scene with a goal Number built by hand as nan threw mpz_set_str", "[plan]") {
+  const ics::io::SceneSpec s = ics::io::from_kernel(paper_demo_scene(0));
+  std::array<ics::io::Number, 3> goal{ics::io::Number{"nan", std::nan("")}, ics::io::Number{"0", 0.0},
+                                      ics::io::Number{"0", 0.0}};
+  PlanResult r = plan_scene(s, goal, Options{});
+  CHECK(r.status == Status::InvalidInput);
+  CHECK_THAT(r.message, Catch::StartsWith("goal: "));
+  goal[0] = ics::io::Number{"0.1", 0.2};  // a value its text does not say
+  CHECK(plan_scene(s, goal, Options{}).status == Status::InvalidInput);
+  goal[0] = ics::io::Number{"1/10", 0.1};
+  CHECK(plan_scene(s, goal, Options{}).status == Status::Solved);
+}

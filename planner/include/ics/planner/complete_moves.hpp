@@ -28,8 +28,9 @@ struct MoveDemand {
   /// keeps room for the next one.
   double margin = 0.0;
   /// Also sample the move for the object's hole vanishing (a squeeze: the disc pushes on after
-  /// the object is held) or thinning below a pinch before the end: closing moves, and every move
-  /// of a plan checked as written. Only with margin 0 and one reachable interval.
+  /// the object is held) or thinning below a pinch before the end. The planner asks it of every
+  /// move, as the check of a plan as written does (a release that pinched the object on its way
+  /// was planned, then refused). Only with one reachable interval after the move.
   bool sample_squeezes = false;
 };
 
