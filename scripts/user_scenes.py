@@ -11,7 +11,8 @@ Usage: scripts/user_scenes.py [ICS] [--random N] [--seed S] [--verbose] [--keep 
                               [--criterion ics|complete] [--timeout SECONDS]
 
 --criterion is passed to `ics plan` (complete: every move caged under the complete criterion,
-seconds per plan); a plan that takes longer than --timeout is reported as such.
+seconds to minutes per plan; where `ics plan` wrote the paper's plan instead, the reason is
+listed); a plan that takes longer than --timeout is reported as such.
 """
 import json
 import math
@@ -89,9 +90,12 @@ def scene_case(ics, tmp, name, poly, r, off, scale, move, turn, home, in_pose, c
         return {"name": name, "status": f"exit {p.returncode}: {p.stderr.strip()[:200]}"}
     j = json.loads(p.stdout)
     diam = max(math.dist(a, b) for a in poly for b in poly) * scale
-    return {"name": name, "status": j["exact_verdict"], "moves": j["steps"], "lb": j["lower_bound_moves"],
+    out = {"name": name, "status": j["exact_verdict"], "moves": j["steps"], "lb": j["lower_bound_moves"],
             "path": j["path_length"], "straight": j["straight_distance"], "diam": diam,
             "plan_ms": 1e3 * j["plan_seconds"], "certify_ms": 1e3 * j["certify_seconds"]}
+    if "fallback_from" in j:  # --criterion complete: the paper's plan was written instead
+        out["fallback"] = j["fallback_from"]
+    return out
 
 
 def main():
@@ -124,6 +128,10 @@ def main():
     for c in cases:
         if "moves" not in c:
             print(f"{c['name']}: {c['status']}")
+        elif "fallback" in c:
+            f = c["fallback"]
+            print(f"{c['name']}: {c['status']}, the paper's plan ({c['moves']} moves) instead of the complete one "
+                  f"({f['moves']} moves): {f['reason'][:160]}")
         elif "--verbose" in args:
             print(f"{c['name']}: {c['status']}, {c['moves']} moves (lower bound {c['lb']}), path {c['path']:.4g} "
                   f"(straight {c['straight']:.4g}), planned in {c['plan_ms']:.1f} ms, certified in {c['certify_ms']:.0f} ms")
@@ -132,7 +140,9 @@ def main():
     excess = sorted(c["path"] / c["straight"] for c in planned if c["straight"] > 0)
     plan_ms = sorted(c["plan_ms"] for c in planned)
     cert_ms = sorted(c["certify_ms"] for c in planned)
-    print(f"scenes: {len(cases)}, planned: {len(planned)}, certified exactly: {len(certified)}")
+    fallbacks = sum("fallback" in c for c in planned)
+    print(f"scenes: {len(cases)}, planned: {len(planned)}, certified exactly: {len(certified)}"
+          + (f" (of them {fallbacks} the paper's plan where the complete one was not certified)" if criterion == "complete" else ""))
     print(f"moves / lower bound: median {statistics.median(ratios):.3f}, 90th percentile "
           f"{ratios[int(0.9 * (len(ratios) - 1))]:.3f}, worst {ratios[-1]:.3f}; "
           f"within 1.5x: {sum(r <= 1.5 for r in ratios)} of {len(ratios)}")

@@ -78,10 +78,14 @@ struct LocalFrame {
   double ox = 0, oy = 0;
   QPoint origin{Q(0), Q(0)};
   LocalFrame(const exact::Pose3& world_pose, const Body& body) {
-    const double th = world_pose.theta.doubleValue(), cx = body.centroid[0].doubleValue(), cy = body.centroid[1].doubleValue();
-    ox = world_pose.x.doubleValue() + std::cos(th) * cx - std::sin(th) * cy;
-    oy = world_pose.y.doubleValue() + std::sin(th) * cx + std::cos(th) * cy;
+    const k::Vec2 rc = turned_centroid(world_pose.theta.doubleValue(), body);
+    ox = world_pose.x.doubleValue() + rc.x();
+    oy = world_pose.y.doubleValue() + rc.y();
     origin = {rational_of_double(ox), rational_of_double(oy)};
+  }
+  /// R(theta) c, c the body's vertex mean (floating point: for proposals and what is reported).
+  static k::Vec2 turned_centroid(double theta, const Body& body) {
+    return k::rotate(theta, k::Vec2(body.centroid[0].doubleValue(), body.centroid[1].doubleValue()));
   }
   QPoint local(const QPoint& p) const { return {p[0] - origin[0], p[1] - origin[1]}; }
   exact::Pose3 local(const exact::Pose3& p) const { return {p.x - origin[0], p.y - origin[1], p.theta}; }
@@ -94,20 +98,17 @@ struct LocalFrame {
     for (size_t i = 0; i < sc.polygon.size(); ++i)
       sc.polygon[i] = {body.polygon[i][0].doubleValue(), body.polygon[i][1].doubleValue()};
     // world = R p + t with p = p' + c: the new pose's translation is t + R c (about 0 here).
-    const double th = local_pose.theta.doubleValue(), cx = body.centroid[0].doubleValue(),
-                 cy = body.centroid[1].doubleValue();
-    const double rcx = std::cos(th) * cx - std::sin(th) * cy, rcy = std::sin(th) * cx + std::cos(th) * cy;
-    sc.object_pose.x = (local_pose.x + rational_of_double(rcx)).doubleValue();
-    sc.object_pose.y = (local_pose.y + rational_of_double(rcy)).doubleValue();
+    const k::Vec2 rc = turned_centroid(local_pose.theta.doubleValue(), body);
+    sc.object_pose.x = (local_pose.x + rational_of_double(rc.x())).doubleValue();
+    sc.object_pose.y = (local_pose.y + rational_of_double(rc.y())).doubleValue();
     for (int i = 0; i < 3; ++i) sc.discs[i] = {q[i][0].doubleValue(), q[i][1].doubleValue()};
     return sc;
   }
   /// A pose of the kernel scene (the polygon about its vertex mean c, local) in the world and
   /// the scene's object frame: x + origin - R(theta) c.
   k::Pose world_pose(const k::Pose& p, const Body& body) const {
-    const double cx = body.centroid[0].doubleValue(), cy = body.centroid[1].doubleValue();
-    const double c = std::cos(p.theta), s = std::sin(p.theta);
-    return {p.x + ox - (c * cx - s * cy), p.y + oy - (s * cx + c * cy), p.theta};
+    const k::Vec2 rc = turned_centroid(p.theta, body);
+    return {p.x + ox - rc.x(), p.y + oy - rc.y(), p.theta};
   }
 };
 
@@ -203,12 +204,9 @@ class Prover {
     const k::CompleteCage c = k::hole_interval(sc, theta_ref);
     if (c.status != k::CompleteStatus::Caged || c.whole_circle) return std::nullopt;
     const k::CompleteSlices sl(sc);
-    auto deepest_in = [&](double lo, double hi, double& at) {
+    auto deepest_in = [&](double lo, double hi, double& at) {  // the smallest margin of 65 points
       double best = INFINITY;
-      for (int i = 0; i <= 64; ++i) {
-        const double th = lo + (hi - lo) * i / 64, j = sl.jam_margin(th);
-        if (j < best) best = j, at = th;
-      }
+      grid_extreme(sl, lo, hi, 64, true, -1, best, at);
       return best < 0;
     };
     Slab s;
@@ -230,16 +228,21 @@ class Prover {
     return at;
   }
 
-  /// The largest jam margin on the 255 inner points of a 256-grid of [a, b], where it exceeds
-  /// `best` (then `best` and `at` are updated and the result is true).
-  static bool grid_max(const k::CompleteSlices& sl, double a, double b, double& best, double& at) {
+  /// The largest (sign +1) or smallest (sign -1) jam margin on an n-grid of [a, b], its ends
+  /// included when `ends`, where it beats `best` (then `best` and `at` are updated: true).
+  static bool grid_extreme(const k::CompleteSlices& sl, double a, double b, int n, bool ends, int sign, double& best,
+                           double& at) {
     bool found = false;
-    for (int i = 1; i < 256; ++i) {
-      const double th = a + (b - a) * i / 256;
+    for (int i = ends ? 0 : 1; i <= (ends ? n : n - 1); ++i) {
+      const double th = a + (b - a) * i / n;
       const double j = sl.jam_margin(th);
-      if (j > best) best = j, at = th, found = true;
+      if (sign * j > sign * best) best = j, at = th, found = true;
     }
     return found;
+  }
+  /// The largest jam margin on the 255 inner points of a 256-grid of [a, b] (grid_extreme).
+  static bool grid_max(const k::CompleteSlices& sl, double a, double b, double& best, double& at) {
+    return grid_extreme(sl, a, b, 256, false, +1, best, at);
   }
 
   /// The orientation of the largest jam margin in the slab (a grid of 256, and w itself):
@@ -805,7 +808,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
                          Report& rep, const CertifyOptions& options) {
   const Report before = rep;
   walk_caged_steps(plan, f, q, first, rep, options, false);
-  if (rep.verdict != Verdict::Refuted || rep.start == Verdict::Refuted) return;
+  if (rep.verdict != Verdict::Refuted || rep.start == Verdict::Refuted || !rep.first_failure) return;
   const StepReport& failed = rep.steps[*rep.first_failure];
   if (failed.witness && failed.witness->kind == "escape") return;  // proven: nothing to add
   // Unproven: the slabs' ends may have been chosen where a hole opened later, between them and
