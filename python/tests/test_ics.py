@@ -225,3 +225,22 @@ def test_examples_run(tmp_path):
     res = subprocess.run(["/usr/bin/python3", os.path.join(ex, "certify_dir.py"), CASES, "2"], env=env,
                          capture_output=True, text=True)
     assert "refuted" in res.stdout and res.returncode == 1
+
+
+def test_plan_that_is_not_certified_raises_not_certified_with_the_plan():
+    # The planner's plans certify (the tests above); the wrapper's handling of one that does not
+    # is checked with a stand-in core that reports a refuted plan as `ics plan` would.
+    class Core:
+        def plan(self, goal, method, max_moves, criterion, certify):
+            assert certify is True and criterion == "complete"
+            return FakePlan()
+
+    class FakePlan:
+        summary = {"moves": 3, "exact_verdict": "refuted",
+                   "reason": "the planned plan is refuted by the exact certifier at step 2 (rotate: close disc 1)"}
+        steps = 3
+
+    with pytest.raises(ics.NotCertified) as e:
+        ics.plan(ics.Scene(Core()), (0, 0, 0), criterion="complete")
+    assert "step 2" in e.value.reason and len(e.value.plan) == 3
+    assert isinstance(e.value, Exception) and "step 2" in str(e.value)
