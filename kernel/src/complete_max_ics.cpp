@@ -186,6 +186,7 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
   };
   Walk last_fail;
   bool vanished = false;
+  double vanished_theta = 0;  ///< the middle of the reachable interval that vanished
   while (true) {
     if (s >= limit) {
       if (record == limit) record_reach();
@@ -250,7 +251,16 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
         step = 0.5 * D;
         continue;
       }
-      if (holes.empty()) {
+      // Every reachable interval must keep a hole: one that shrinks to nothing while another lives
+      // on squeezes the object if it is there (after a split it may be in either). The walk had
+      // dropped such an interval; the certifier, following it, could not prove a closing move.
+      bool lost = false;
+      for (size_t i = 0; i < reach.size(); ++i) {
+        bool kept = false;
+        for (const Interval& h : holes) kept = kept || (h.lo <= ext[i].hi && h.hi >= ext[i].lo);
+        if (!kept && !lost) lost = true, vanished_theta = 0.5 * (reach[i].lo + reach[i].hi);
+      }
+      if (holes.empty() || lost) {
         ok = false;
         vanished = true;
       } else {
@@ -269,8 +279,9 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
   out.max_ics = s;
   if (vanished) {
     out.event.kind = CompleteMotionEvent::Kind::Vanishes;
-    out.event.theta = reach.empty() ? 0 : 0.5 * (reach.front().lo + reach.front().hi);
-    out.message = "the hole shrinks to nothing: the object is squeezed";
+    out.event.theta = vanished_theta;
+    out.message = reach.size() > 1 ? "one of the object's reachable holes shrinks to nothing: the object, if there, is squeezed"
+                                   : "the hole shrinks to nothing: the object is squeezed";
   } else {
     out.event.kind = last_fail.crossed_gap ? CompleteMotionEvent::Kind::Merge : CompleteMotionEvent::Kind::Opening;
     out.event.theta = last_fail.theta;

@@ -328,3 +328,55 @@ TEST_CASE("regression: the hole interval's scan jumped over a jam band and merge
     CHECK(c.hi == Approx(0.629848).margin(1e-5));
   }
 }
+
+TEST_CASE("regression: a reachable hole that vanished while another lived on was dropped, not a squeeze",
+          "[complete][regression]") {
+  // A nonagon (r = 50, 1e6 from the origin, here about its vertex mean) before the closing move of
+  // a translation cycle of `ics plan --criterion complete`: the object's hole A lies around
+  // -0.52 rad, a second one B (split off A in an earlier move: the object may be in either)
+  // around 1.85 rad. Disc 1 closes; B splits again near 0.61 of the move and shrinks to nothing
+  // at 0.77. The walk dropped B and went on; the plan's certifier, following B, could not prove
+  // the move past 0.61.
+  kernel::Scene s;
+  s.polygon = {{-981.5038220384466, -172.68149899649555}, {-459.81811197674665, -848.0284191440255},
+               {103.96031216510333, -671.1713630843856},  {695.4322799589033, -477.47351414935554},
+               {665.7607868896033, -99.17011133911555},   {627.0326007990034, 282.18468507809445},
+               {74.16833589180334, 597.0697570881945},    {-110.56817442192667, 685.4349073937944},
+               {-614.4642072672966, 703.8355571532944}};
+  s.disc_radius = 50;
+  s.object_pose = {-0.3411909545949865, -0.07066873945785722, -0.5235987755982988};
+  s.contact_edges = {0, 2, 5};
+  s.discs = {Vec2(-946.482134997549, -74.47969177733104), Vec2(6.0094475830981, -767.3683936765883),
+             Vec2(545.5406871266006, 289.79618827930614)};
+  const Vec2 to(24.14612852963295, -681.0587168373991);
+  const double length = (to - s.discs[1]).norm(), diam = kernel::diameter(s.polygon);
+  const kernel::CompleteCage a = kernel::hole_interval(s, -0.52), b = kernel::hole_interval(s, 1.85);
+  REQUIRE(a.caged());
+  REQUIRE(b.caged());
+  REQUIRE(a.hi < b.lo);  // two holes
+  kernel::CompleteMotionOptions m;
+  m.max_travel = m.record_at = length / diam;
+  const Vec2 dir = (to - s.discs[1]) / length;
+  // From A alone: caged over the whole move.
+  const kernel::CompleteMaxIcs alone = kernel::max_ics_complete(s, 1, dir, kernel::ReachableSet{{{a.lo, a.hi}}}, m);
+  CHECK(alone.event.kind == kernel::CompleteMotionEvent::Kind::Limit);
+  // From A and B: B vanishes on the way, a squeeze.
+  const kernel::CompleteMaxIcs both =
+      kernel::max_ics_complete(s, 1, dir, kernel::ReachableSet{{{a.lo, a.hi}, {b.lo, b.hi}}}, m);
+  REQUIRE(both.event.kind == kernel::CompleteMotionEvent::Kind::Vanishes);
+  CHECK(both.max_ics / length > 0.6);
+  CHECK(both.max_ics / length < 0.9);
+  CHECK(both.event.theta > b.lo - 0.3);
+  CHECK(both.event.theta < b.hi + 0.3);
+  // The jam margin on a grid around B (no walk): a hole before the event, none 2% of the move after.
+  auto largest_margin = [&](double travel) {
+    kernel::Scene at = s;
+    at.discs[1] = s.discs[1] + travel * dir;
+    const kernel::CompleteSlices sl(at);
+    double best = -INFINITY;
+    for (int i = 0; i <= 4000; ++i) best = std::max(best, sl.jam_margin(1.2 + 1.2 * i / 4000));
+    return best;
+  };
+  CHECK(largest_margin(both.max_ics - 0.02 * length) > 0);
+  CHECK(largest_margin(both.max_ics + 0.02 * length) < 0);
+}

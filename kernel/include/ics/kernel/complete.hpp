@@ -173,7 +173,7 @@ struct CompleteMotionEvent {
   enum class Kind {
     Opening,   ///< pair (i, j) separates at theta inside a reachable interval or at its end
     Merge,     ///< a reachable interval joins, across a closing neck, one that opens at pair (i, j)
-    Vanishes,  ///< every reachable interval shrinks to nothing: the object is squeezed (closing move)
+    Vanishes,  ///< a reachable interval shrinks to nothing: the object, if there, is squeezed (closing move)
     Limit,     ///< still caged after the largest travel searched
   };
   Kind kind = Kind::Opening;
