@@ -130,8 +130,24 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
   if (rep.criterion == k::Criterion::Complete) std::printf(" (complete criterion)");
   if (rep.first_failure) std::printf(" (first failure at step %d)", *rep.first_failure);
   std::printf(" -- %zu steps, start %s\n", rep.steps.size(), ce::to_string(rep.start));
-  for (const auto& s : rep.steps) {
+  auto undecided = [&](size_t at) {  // a step of the complete walk after its first failure
+    const auto& w = rep.steps[at].witness;
+    return w && w->kind == "unproven" && w->note == "after an earlier failure" && !fp;
+  };
+  for (size_t at = 0; at < rep.steps.size(); ++at) {
+    const auto& s = rep.steps[at];
     if (s.verdict == ce::Verdict::Certified && !(fp && fpv[s.index] == "refuted")) continue;
+    if (undecided(at)) {
+      // One line for the run of steps the walk did not decide.
+      size_t last = at;
+      while (last + 1 < rep.steps.size() && undecided(last + 1)) ++last;
+      if (last > at) {
+        std::printf("  steps %d to %d: %s (not decided: after an earlier failure)\n", s.index, rep.steps[last].index,
+                    ce::to_string(s.verdict));
+        at = last;
+        continue;
+      }
+    }
     std::printf("  step %d: %s", s.index, ce::to_string(s.verdict));
     if (s.witness && s.witness->enter && s.witness->leave)
       std::printf(" (disc %d overlaps the object for s from [%s, %s] to [%s, %s], by at least %s near edge %d)",
@@ -142,6 +158,10 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
       std::printf(" (escapes at s = %.9g: the hole opens between discs %d and %d at theta = %.9g, apart by %.3g%s)",
                   s.witness->s, s.witness->i, s.witness->j, s.witness->theta, s.witness->amount,
                   s.witness->path.empty() ? "" : "; escape path in --json");
+    else if (s.witness && s.witness->kind == "unproven" && s.witness->note != "after an earlier failure")
+      std::printf(" (unproven at s = %.6g, disc %d at (%.9g, %.9g), the hole followed at theta = %.6g: %s)",
+                  s.witness->s, plan.steps[s.index].disc, s.witness->disc_x, s.witness->disc_y, s.witness->theta,
+                  s.witness->note.c_str());
     else if (s.witness && !s.witness->note.empty())
       std::printf(" (%s at s = %.6g: %s)", s.witness->kind.c_str(), s.witness->s, s.witness->note.c_str());
     else if (s.witness)

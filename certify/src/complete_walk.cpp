@@ -782,7 +782,15 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
             return *chain;
           });
         }
-        sr.witness = w ? *w : unproven("neither a cage nor an escape could be proven past this s", s_fail);
+        if (!w) {
+          // Where the proof stopped: the moving disc there (the user's coordinates) and the
+          // orientation of the hole the walk followed.
+          w = unproven("neither a cage nor an escape could be proven past this s", s_fail);
+          const k::Scene at = pr.world_scene_at(m, s_fail);
+          w->disc_x = at.discs[st.disc].x(), w->disc_y = at.discs[st.disc].y();
+          w->theta = witness;
+        }
+        sr.witness = *w;
       }
     }
     sr.decided_by = pr.high_precision || options.exact_only ? DecidedBy::Exact : DecidedBy::Filter;

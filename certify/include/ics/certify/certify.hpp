@@ -40,7 +40,8 @@ struct Witness {
   /// at theta (proven); `path` is an escape path of scene poses (x, y, theta) found in floating
   /// point for that configuration and checked by sampling (empty when none was found).
   std::vector<std::array<double, 3>> path;
-  /// Complete criterion, kinds "unproven" and "not-caged": what could not be shown, in words.
+  /// Complete criterion, kinds "unproven" and "not-caged": what could not be shown, in words
+  /// ("unproven" where the proof stopped: s, the moving disc there, theta the followed hole's).
   std::string note;
 };
 
