@@ -544,7 +544,12 @@ TEST_CASE("regression: a move closing exactly onto immobilization was refuted un
   REQUIRE(boxes.steps.size() == 2);
   CHECK(boxes.steps[0].verdict == Verdict::Certified);
   REQUIRE(boxes.steps[1].witness);
-  CHECK(boxes.steps[1].witness->kind == "unproven");
+  const certify::Witness& w = *boxes.steps[1].witness;
+  CHECK(w.kind == "unproven");
+  // Where the proof stopped: disc 0 on its segment from (2, -0.5) to (2, 0) at that s.
+  CHECK(w.disc_x == Approx(2.0));
+  CHECK(w.disc_y == Approx(-0.5 + 0.5 * w.s).margin(1e-12));
+  CHECK(std::abs(w.theta) < 0.5);  // the hole followed is the object's, about theta = 0
 }
 
 TEST_CASE("regression: a random heptagon's complete plan was unproven where a hole opened near a slab's end",
