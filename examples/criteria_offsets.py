@@ -11,7 +11,6 @@ Prints one line per plan: moves, planning and certification time, verdict.
 """
 import math
 import sys
-import time
 from fractions import Fraction
 
 import ics
@@ -39,13 +38,12 @@ def run(out, family, offset, scale):
     for criterion in ("ics", "complete"):
         head = f"{name:11} off {offset:8g} scale {scale:6g} {criterion:8}"
         try:
-            t0 = time.perf_counter()
-            plan = ics.plan(scene, goal, criterion=criterion)
-            t1 = time.perf_counter()
-            verdict = plan.certify().verdict  # the criterion the plan names
-            t2 = time.perf_counter()
-            print(f"{head} moves {len(plan):3d} plan {t1 - t0:6.2f}s certify {t2 - t1:6.2f}s {verdict}",
-                  file=out, flush=True)
+            plan = ics.plan(scene, goal, criterion=criterion)  # certified as written, by its criterion
+            sm = plan.summary
+            fallback = sm.get("fallback_from")
+            note = f" (the paper's plan: the complete one, {fallback['moves']} moves, was not certified)" if fallback else ""
+            print(f"{head} moves {len(plan):3d} plan {sm['plan_seconds']:6.2f}s certify {sm['certify_seconds']:6.2f}s "
+                  f"{sm['exact_verdict']}{note}", file=out, flush=True)
         except Exception as e:  # a failure is a result here: print it and go on
             print(f"{head} ERROR {type(e).__name__}: {str(e)[:200]}", file=out, flush=True)
 
