@@ -566,3 +566,41 @@ TEST_CASE("regression: a random heptagon's complete plan was unproven where a ho
   CHECK(rep.criterion == kernel::Criterion::Complete);
   CHECK(rep.verdict == Verdict::Certified);
 }
+
+TEST_CASE("regression: a complete plan whose closing move crushes a hole split off before is not certified",
+          "[certify][complete][regression]") {
+  // scripts/user_scenes.py --criterion complete, random-1 (a nonagon at 1e6, scale 1e3, r = 50),
+  // planned before the kernel's walk carried every reachable part: a release split the object's
+  // hole in two (near -0.5 and 1.8 rad), and step 9 (translate: close disc 1) shrinks the second
+  // to nothing (tests/kernel: the reachable hole that vanished). The object may be in either: the
+  // plan must not be certified. (The certifier follows one part with its witness: here that part,
+  // which it cannot prove past s = 0.61; following the other, it would not see the squeeze.)
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-squeezes-split-hole.json");
+  REQUIRE(plan.steps.size() == 28);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.criterion == kernel::Criterion::Complete);
+  CHECK(rep.verdict != Verdict::Certified);
+  REQUIRE(rep.first_failure);
+  CHECK(*rep.first_failure == 9);
+  // The kernel's walk from the two holes at the step's start agrees: a squeeze on the way.
+  kernel::Scene s = io::to_kernel(plan.scene);
+  for (int i = 0; i < 9; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
+  REQUIRE(plan.steps[8].object_pose);
+  const auto& pose = *plan.steps[8].object_pose;
+  s.object_pose = {pose[0].value, pose[1].value, pose[2].value};
+  const kernel::CompleteCage a = kernel::hole_interval(s, -0.52), b = kernel::hole_interval(s, 1.85);
+  REQUIRE(a.caged());
+  REQUIRE(b.caged());
+  const Vec2 to(plan.steps[9].to[0].value, plan.steps[9].to[1].value);
+  const double length = (to - s.discs[1]).norm();
+  kernel::CompleteMotionOptions m;
+  m.max_travel = m.record_at = length / kernel::diameter(s.polygon);
+  const kernel::CompleteMaxIcs walk =
+      kernel::max_ics_complete(s, 1, (to - s.discs[1]) / length, kernel::ReachableSet{{{a.lo, a.hi}, {b.lo, b.hi}}}, m);
+  CHECK(walk.event.kind == kernel::CompleteMotionEvent::Kind::Vanishes);
+  // Planned again since (the same scene and goal, `ics plan --criterion complete`): 26 moves, certified.
+  const io::PlanSpec again = io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-replanned.json");
+  CHECK(again.steps.size() == 26);
+  CHECK(certify::certify_plan(again).verdict == Verdict::Certified);
+}
