@@ -204,11 +204,9 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   const pl::PlanResult& r = c.result;
   const pipeline::WrittenPlan& w = c.written;
   const double seconds = c.plan_seconds;
-  json fallback;
-  if (c.fallback_from)
-    fallback = {{"criterion", "complete"}, {"moves", c.fallback_from->moves}, {"reason", c.fallback_from->reason}};
   json j = plan_summary(r, o.method, seconds);
-  if (!fallback.is_null()) j["fallback_from"] = fallback;
+  if (c.fallback_from)
+    j["fallback_from"] = {{"criterion", "complete"}, {"moves", c.fallback_from->moves}, {"reason", c.fallback_from->reason}};
   j["plan"] = out;
   j["exact_verdict"] = check ? json(certify::to_string(w.report.verdict)) : json("not checked");
   if (check) j["certify_seconds"] = w.certify_seconds;
