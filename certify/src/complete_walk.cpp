@@ -491,18 +491,30 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
         const std::optional<Slab> g = candidate == 0 ? pr.guess(here, ref) : pr.near_old_ends(here, slab, ref);
         if (!g) continue;
         // An end that moves outwards keeps the old slab inside the new one (a merge across a band
-        // that vanished, say): nothing to show. An end that moves inwards needs the jam between.
+        // that vanished, say): nothing to show. An end that moves inwards needs the jam at the new
+        // end when it lies between the old end and the witness: the object's component is
+        // connected and bounded, holds the witness's hole and meets no jammed slice, so it lies
+        // beyond the new end (a hole between the ends, not the object's, is left outside: a
+        // pentagon's hole nucleated there, then opened). Else the jam on the whole arc between.
         // From the whole circle to a slab: the component could be anywhere; not shown.
-        auto moves_to = [&](double at) {
-          const bool a_ok = g->whole || (!slab.whole && (g->a <= slab.a || pr.jam_arc(m, slab.a, g->a, at)));
-          return a_ok && (g->whole || g->b >= slab.b || pr.jam_arc(m, g->b, slab.b, at));
+        auto moves_to = [&](const Proven& p) {
+          if (g->whole) return true;
+          if (slab.whole) return false;
+          double w = p.witness;
+          while (w < slab.a) w += 2 * M_PI;
+          while (w > slab.b) w -= 2 * M_PI;
+          const bool w_in = slab.a < w && w < slab.b;
+          const bool a_ok = g->a <= slab.a || (w_in && g->a < w && pr.jam_on(m, g->a, p.s, p.s)) ||
+                            pr.jam_arc(m, slab.a, g->a, p.s);
+          return a_ok && (g->b >= slab.b || (w_in && g->b > w && pr.jam_on(m, g->b, p.s, p.s)) ||
+                          pr.jam_arc(m, g->b, slab.b, p.s));
         };
         // Where the proof stopped, else at an earlier end of a proven piece (latest first): a
         // band near an old end may have opened into a hole of its own before the end failed,
         // and the arc between the old end and the new is jammed only before that.
         std::optional<Proven> at;
         for (size_t j = since.size(); j-- > 0 && since.size() - j <= 16;)
-          if (moves_to(since[j].s)) {
+          if (moves_to(since[j])) {
             at = since[j];
             break;
           }

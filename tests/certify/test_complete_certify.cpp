@@ -604,3 +604,31 @@ TEST_CASE("regression: a complete plan whose closing move crushes a hole split o
   CHECK(again.steps.size() == 26);
   CHECK(certify::certify_plan(again).verdict == Verdict::Certified);
 }
+
+TEST_CASE("regression: a slab's end could not move in past a hole that was not the object's",
+          "[certify][complete][regression]") {
+  // scripts/user_scenes.py --criterion complete, random-10 (a pentagon at 1000, r = 0.05), 19
+  // moves. In step 1 (rotate: move disc 1) the slab [-0.55, 1.33] held the object's hole (near
+  // 0.4) and, past a jam band, a second hole that nucleated near -0.35 and later opened (pair 0-1
+  // apart below -0.5): the pairs no longer met on the slab. The slab around the object's hole,
+  // [0.06, 1.12], needed the jam on the whole arc from -0.55 to 0.06, which the second hole
+  // breaks: `unproven` at s = 0.81, and the paper's plan (22 moves) was written instead. An end
+  // may now move in to a jammed orientation between the old end and the witness.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-hole-beside-slab-end.json");
+  REQUIRE(plan.steps.size() == 19);
+  // The situation, in floating point: at s = 0.8 of step 1 the object's hole near 0.4, a hole
+  // near -0.35 (no common point) and pair 0-1 apart at -0.7, inside the old slab.
+  kernel::Scene s = io::to_kernel(plan.scene);
+  s.discs[plan.steps[0].disc] = {plan.steps[0].to[0].value, plan.steps[0].to[1].value};
+  const Vec2 from = s.discs[plan.steps[1].disc], to(plan.steps[1].to[0].value, plan.steps[1].to[1].value);
+  s.discs[plan.steps[1].disc] = from + 0.8 * (to - from);
+  const kernel::CompleteSlices sl(s);
+  CHECK(kernel::hole_interval(s, 0.4).caged());
+  CHECK(sl.jam_margin(-0.35) > 0);
+  CHECK(sl.pair_margin(0, 1, -0.7) < 0);
+  CHECK(sl.jam_margin(0.0) < 0);  // the band between them
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.criterion == kernel::Criterion::Complete);
+  CHECK(rep.verdict == Verdict::Certified);
+}
