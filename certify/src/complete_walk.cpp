@@ -217,6 +217,34 @@ class Prover {
     return s;
   }
 
+  /// The slab with each end at the first local minimum of the jam margin past the hole's end (a
+  /// grid of 1e-3 rad, up to half a radian out): the band right next to the hole, for when the
+  /// deepest jam lies further out, past orientations where a pair is about to part (a pentagon's
+  /// slab held one: pair 0-1 parted inside it, next to a band 0.0016 deep beside the hole).
+  std::optional<Slab> first_band(const k::Scene& sc, double theta_ref) const {
+    const k::CompleteCage c = k::hole_interval(sc, theta_ref);
+    if (c.status != k::CompleteStatus::Caged || c.whole_circle) return std::nullopt;
+    const k::CompleteSlices sl(sc);
+    auto first_min = [&](double end, double sigma, double& at) {
+      constexpr double kStep = 1e-3;
+      double prev = sl.jam_margin(end + sigma * kStep);
+      for (int i = 2; i <= 500; ++i) {
+        const double v = sl.jam_margin(end + sigma * i * kStep);
+        if (prev < 0 && v > prev) {
+          at = end + sigma * (i - 1) * kStep;
+          return true;
+        }
+        prev = v;
+      }
+      return false;
+    };
+    Slab s;
+    s.mid = 0.5 * (c.lo + c.hi);
+    if (!first_min(c.lo, -1, s.a) || !first_min(c.hi, +1, s.b) || !(s.b - s.a < 2 * M_PI - 4 * kArcPiece))
+      return std::nullopt;
+    return s;
+  }
+
   /// Where to look for the hole in a slab (floating point: a proposal): its middle when the hole
   /// is there, else the orientation of the largest jam margin on a grid over the slab (the hole
   /// moves inside a slab as the discs move: after a rotation cycle it is far from the middle).
@@ -485,11 +513,19 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       // A new slab where the proof stopped; the jam must hold between the old ends and the new.
       const k::Scene here = pr.scene_at(m, s);
       const double ref = pr.hole_reference(here, slab);
-      // The slab around the hole, else one whose ends stay near the old ones.
-      bool moved = false;
-      for (int candidate = 0; candidate < 2 && !moved; ++candidate) {
-        const std::optional<Slab> g = candidate == 0 ? pr.guess(here, ref) : pr.near_old_ends(here, slab, ref);
-        if (!g) continue;
+      // The slab around the hole, else one whose ends stay near the old ones, else one whose ends
+      // are in the bands right next to the hole.
+      // Each candidate the proof can move to is tried on the piece from there to past where the
+      // proof stopped; the first that holds is taken, else the first it can move to (a slab that
+      // fails there again was taken, dropped for the next candidate and taken again in turn).
+      std::optional<std::pair<Slab, Proven>> chosen, first_viable;
+      for (int candidate = 0; candidate < 3 && !chosen; ++candidate) {
+        const std::optional<Slab> g = candidate == 0   ? pr.guess(here, ref)
+                                      : candidate == 1 ? pr.near_old_ends(here, slab, ref)
+                                                       : pr.first_band(here, ref);
+        // The same slab again is no change: the next candidate is tried.
+        if (!g || (g->whole == slab.whole && std::abs(g->a - slab.a) < 1e-6 && std::abs(g->b - slab.b) < 1e-6))
+          continue;
         // An end that moves outwards keeps the old slab inside the new one (a merge across a band
         // that vanished, say): nothing to show. An end that moves inwards needs the jam at the new
         // end when it lies between the old end and the witness: the object's component is
@@ -518,17 +554,21 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
             at = since[j];
             break;
           }
-        if (at) {
-          len = std::max(len, s - at->s);
-          s = at->s;
-          witness = at->witness;
-          slab = *g;
-          since = {*at};
-          moved = true;
-        }
+        if (!at) continue;
+        if (!first_viable) first_viable = {*g, *at};
+        if (pr.piece(m, *g, at->s, std::min(1.0, s + len))) chosen = {*g, *at};
       }
+      if (!chosen) chosen = first_viable;
       fresh = true;
-      if (moved) continue;
+      if (chosen) {
+        const auto& [g, at] = *chosen;
+        len = std::max(len, s - at.s);
+        s = at.s;
+        witness = at.witness;
+        slab = g;
+        since = {at};
+        continue;
+      }
     }
     len /= 2;
     if (len < 1e-9 || pr.boxes > pr.budget_end) {

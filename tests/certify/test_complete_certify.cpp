@@ -632,3 +632,33 @@ TEST_CASE("regression: a slab's end could not move in past a hole that was not t
   CHECK(rep.criterion == kernel::Criterion::Complete);
   CHECK(rep.verdict == Verdict::Certified);
 }
+
+TEST_CASE("regression: a pair parted inside the slab beside a shallow band next to the hole",
+          "[certify][complete][regression]") {
+  // scripts/user_scenes.py --criterion complete, random-5 (a heptagon, r = 0, discs from home
+  // positions), 68 moves. In step 15 (translate: move disc 1) the slab [0.05, 1.16] held, below
+  // the object's hole (about [0.47, 1.11]), orientations near 0.4 where pair 0-1 parts at s =
+  // 0.9576; the band between them and the hole is 0.0016 deep. The slab proposals put the lower
+  // end at the deepest jam (near 0.05) or near the old end, each taken in turn and failing again:
+  // `unproven`, and the paper's plan (79 moves) was written. Now the ends may go to the first
+  // band next to the hole, and a candidate is kept only if it holds past where the proof stopped.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/heptagon-complete-plan-pair-parts-inside-slab.json");
+  REQUIRE(plan.steps.size() == 68);
+  // The situation, in floating point, at step 15: pair 0-1 meets at 0.4 at s = 0.95 and is apart
+  // at s = 0.97; the band at 0.45 stays jammed; the object's hole is caged.
+  kernel::Scene s = io::to_kernel(plan.scene);
+  for (int i = 0; i < 15; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
+  const Vec2 from = s.discs[plan.steps[15].disc], to(plan.steps[15].to[0].value, plan.steps[15].to[1].value);
+  auto slices_at = [&](double f) {
+    kernel::Scene at = s;
+    at.discs[plan.steps[15].disc] = from + f * (to - from);
+    return kernel::CompleteSlices(at);
+  };
+  CHECK(slices_at(0.95).pair_margin(0, 1, 0.4) > 0);
+  CHECK(slices_at(0.97).pair_margin(0, 1, 0.4) < 0);
+  CHECK(slices_at(0.97).jam_margin(0.45) < 0);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.criterion == kernel::Criterion::Complete);
+  CHECK(rep.verdict == Verdict::Certified);
+}
