@@ -219,7 +219,7 @@ class Prover {
 
   /// The slab with each end at the first local minimum of the jam margin past the hole's end (a
   /// grid of 1e-3 rad, up to half a radian out): the band right next to the hole, for when the
-  /// deepest jam lies further out, past orientations where a pair is about to part (a pentagon's
+  /// deepest jam lies further out, past orientations where a pair is about to part (a heptagon's
   /// slab held one: pair 0-1 parted inside it, next to a band 0.0016 deep beside the hole).
   std::optional<Slab> first_band(const k::Scene& sc, double theta_ref) const {
     const k::CompleteCage c = k::hole_interval(sc, theta_ref);
