@@ -29,7 +29,7 @@ SAN_FLAGS = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-r
 test-sanitize: deps
 	@bash scripts/install-deps.sh test
 	@cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DICS_BUILD_BENCHMARKS=OFF \
-	  -DICS_BUILD_PYTHON=OFF -DICS_TEST_PACKAGE=OFF \
+	  -DICS_BUILD_PYTHON=OFF -DICS_TEST_PACKAGE=OFF -DICS_TEST_TIMEOUT=900 \
 	  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="$(SAN_FLAGS)" \
 	  -DCMAKE_EXE_LINKER_FLAGS="$(SAN_FLAGS)" > /dev/null
 	@cmake --build build-sanitize -j $(JOBS)

@@ -4,10 +4,12 @@ add_library(ics_test_support STATIC support/oracle.cpp support/hp_oracle.cpp sup
 target_include_directories(ics_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(ics_test_support PUBLIC ics::kernel ics::io quadmath)
 
+# Per test case; the sanitizer build (make test-sanitize) runs 20-30 times slower and raises it.
+set(ICS_TEST_TIMEOUT 300 CACHE STRING "Timeout of each Catch2 test case, seconds")
 function(ics_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ics_test_support ics::kernel ics::io Catch2::Catch2WithMain)
-  catch_discover_tests(${name} PROPERTIES TIMEOUT 300)
+  catch_discover_tests(${name} PROPERTIES TIMEOUT ${ICS_TEST_TIMEOUT})
 endfunction()
 
 ics_test(test_kernel

@@ -218,7 +218,8 @@ class Prover {
   }
 
   /// The slab with each end at the first local minimum of the jam margin past the hole's end (a
-  /// grid of 1e-3 rad, up to half a radian out): the band right next to the hole, for when the
+  /// doubling grid from 1e-4 rad to half a radian out, 13 points: it is tried at every failure
+  /// that the other proposals do not mend): the band right next to the hole, for when the
   /// deepest jam lies further out, past orientations where a pair is about to part (a heptagon's
   /// slab held one: pair 0-1 parted inside it, next to a band 0.0016 deep beside the hole).
   std::optional<Slab> first_band(const k::Scene& sc, double theta_ref) const {
@@ -226,17 +227,16 @@ class Prover {
     if (c.status != k::CompleteStatus::Caged || c.whole_circle) return std::nullopt;
     const k::CompleteSlices sl(sc);
     auto first_min = [&](double end, double sigma, double& at) {
-      constexpr double kStep = 1e-3;
-      double prev = sl.jam_margin(end + sigma * kStep);
-      for (int i = 2; i <= 500; ++i) {
-        const double v = sl.jam_margin(end + sigma * i * kStep);
+      double prev = INFINITY, prev_at = end;
+      for (double w = 1e-4; w <= 0.5; w *= 2) {
+        const double th = end + sigma * w, v = sl.jam_margin(th);
         if (prev < 0 && v > prev) {
-          at = end + sigma * (i - 1) * kStep;
+          at = prev_at;
           return true;
         }
-        prev = v;
+        prev = v, prev_at = th;
       }
-      return false;
+      return false;  // no band with a minimum within half a radian: the deepest-jam proposal's case
     };
     Slab s;
     s.mid = 0.5 * (c.lo + c.hi);
