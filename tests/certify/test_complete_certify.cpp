@@ -570,7 +570,7 @@ TEST_CASE("regression: a random heptagon's complete plan was unproven where a ho
 TEST_CASE("regression: a complete plan whose closing move crushes a hole split off before is not certified",
           "[certify][complete][regression]") {
   // scripts/user_scenes.py --criterion complete, random-1 (a nonagon at 1e6, scale 1e3, r = 50),
-  // planned before the kernel's walk carried every reachable part: a release split the object's
+  // planned before the kernel's walk carried every reachable part: an earlier move split the object's
   // hole in two (near -0.5 and 1.8 rad), and step 9 (translate: close disc 1) shrinks the second
   // to nothing (tests/kernel: the reachable hole that vanished). The object may be in either: the
   // plan must not be certified. (The certifier follows one part with its witness: here that part,
