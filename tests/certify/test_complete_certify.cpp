@@ -23,6 +23,12 @@ using certify::Verdict;
 using kernel::Vec2;
 
 namespace {
+/// The plan's scene in floating point with the discs where steps 0..k-1 leave them.
+kernel::Scene scene_before_step(const io::PlanSpec& plan, int k) {
+  kernel::Scene s = io::to_kernel(plan.scene);
+  for (int i = 0; i < k; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
+  return s;
+}
 
 using i128 = __int128;
 i128 gcd(i128 a, i128 b) {
@@ -584,8 +590,7 @@ TEST_CASE("regression: a complete plan whose closing move crushes a hole split o
   REQUIRE(rep.first_failure);
   CHECK(*rep.first_failure == 9);
   // The kernel's walk from the two holes at the step's start agrees: a squeeze on the way.
-  kernel::Scene s = io::to_kernel(plan.scene);
-  for (int i = 0; i < 9; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
+  kernel::Scene s = scene_before_step(plan, 9);
   REQUIRE(plan.steps[8].object_pose);
   const auto& pose = *plan.steps[8].object_pose;
   s.object_pose = {pose[0].value, pose[1].value, pose[2].value};
@@ -619,8 +624,7 @@ TEST_CASE("regression: a slab's end could not move in past a hole that was not t
   REQUIRE(plan.steps.size() == 19);
   // The situation, in floating point: at s = 0.8 of step 1 the object's hole near 0.4, a hole
   // near -0.35 (no common point) and pair 0-1 apart at -0.7, inside the old slab.
-  kernel::Scene s = io::to_kernel(plan.scene);
-  s.discs[plan.steps[0].disc] = {plan.steps[0].to[0].value, plan.steps[0].to[1].value};
+  kernel::Scene s = scene_before_step(plan, 1);
   const Vec2 from = s.discs[plan.steps[1].disc], to(plan.steps[1].to[0].value, plan.steps[1].to[1].value);
   s.discs[plan.steps[1].disc] = from + 0.8 * (to - from);
   const kernel::CompleteSlices sl(s);
@@ -647,8 +651,7 @@ TEST_CASE("regression: a pair parted inside the slab beside a shallow band next 
   REQUIRE(plan.steps.size() == 68);
   // The situation, in floating point, at step 15: pair 0-1 meets at 0.4 at s = 0.95 and is apart
   // at s = 0.97; the band at 0.45 stays jammed; the object's hole is caged.
-  kernel::Scene s = io::to_kernel(plan.scene);
-  for (int i = 0; i < 15; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
+  const kernel::Scene s = scene_before_step(plan, 15);
   const Vec2 from = s.discs[plan.steps[15].disc], to(plan.steps[15].to[0].value, plan.steps[15].to[1].value);
   auto slices_at = [&](double f) {
     kernel::Scene at = s;
