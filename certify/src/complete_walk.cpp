@@ -539,10 +539,14 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
           double w = p.witness;
           while (w < slab.a) w += 2 * M_PI;
           while (w > slab.b) w -= 2 * M_PI;
-          const bool w_in = slab.a < w && w < slab.b;
-          const bool a_ok = g->a <= slab.a || (w_in && g->a < w && pr.jam_on(m, g->a, p.s, p.s)) ||
+          // The order of the orientations is read on their doubles with a gap far wider than the
+          // rounding of orientation()'s half-angle tangent, so the exact points are in that order.
+          constexpr double kOrderGap = 1e-9;
+          const bool w_in = slab.a + kOrderGap < w && w < slab.b - kOrderGap;
+          const bool a_ok = g->a <= slab.a ||
+                            (w_in && g->a < w - kOrderGap && pr.jam_on(m, g->a, p.s, p.s)) ||
                             pr.jam_arc(m, slab.a, g->a, p.s);
-          return a_ok && (g->b >= slab.b || (w_in && g->b > w && pr.jam_on(m, g->b, p.s, p.s)) ||
+          return a_ok && (g->b >= slab.b || (w_in && g->b > w + kOrderGap && pr.jam_on(m, g->b, p.s, p.s)) ||
                           pr.jam_arc(m, g->b, slab.b, p.s));
         };
         // Where the proof stopped, else at an earlier end of a proven piece (latest first): a
