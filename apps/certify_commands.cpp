@@ -90,12 +90,13 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
     if (fp) {
       const std::string& v = fpv[s.index];
       j["fp_verdict"] = v;
-      const bool exact_ok = s.verdict != ce::Verdict::Refuted;
-      if ((v == "certified") != exact_ok) ++fp_differs;
+      const bool exact_ok = ce::caged(s.verdict);
+      // An undecided step has no exact answer to disagree with.
+      if (s.verdict != ce::Verdict::Undecided && (v == "certified") != exact_ok) ++fp_differs;
     }
     steps.push_back(j);
   }
-  int status = rep.verdict == ce::Verdict::Certified ? 0 : rep.verdict == ce::Verdict::Critical ? 3 : 1;
+  int status = ce::exit_status(rep.verdict);
   const bool poses_fail = strict_poses && !rep.pose_warnings.empty();
   if (poses_fail) status = 1;
   if (as_json) {
@@ -171,7 +172,7 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
     std::printf("\n");
   }
   if (fp) std::printf("floating point disagrees with exact on %d step(s)\n", fp_differs);
-  if (rep.start_witness && rep.start == ce::Verdict::Refuted && rep.criterion == k::Criterion::Complete)
+  if (rep.start_witness && !ce::caged(rep.start) && rep.criterion == k::Criterion::Complete)
     std::printf("  start: %s: %s\n", rep.start_witness->kind.c_str(), rep.start_witness->note.c_str());
   if (!rep.note.empty()) std::printf("%s\n", rep.note.c_str());
   if (rep.criterion == k::Criterion::Complete && rep.note.empty())

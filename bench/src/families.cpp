@@ -122,7 +122,7 @@ bool exact_safe(const io::PlanSpec& p, FilterTally* tally) {
       tally->fallbacks += filtered.filter_fallbacks;
       if (filtered.verdict != exact.verdict) ++tally->differs;
     }
-    return exact.verdict != ce::Verdict::Refuted;
+    return ce::caged(exact.verdict);
   } catch (const io::InputError&) {
     return false;  // not caged at the start: not safe
   }

@@ -25,7 +25,7 @@ BatchRecord certify_one(const std::string& path, const CertifyOptions& options) 
     r.criterion = kernel::to_string(rep.criterion);
     r.first_failure = rep.first_failure;
     r.steps = rep.steps.size();
-    r.exit_status = rep.verdict == Verdict::Certified ? 0 : rep.verdict == Verdict::Critical ? 3 : 1;
+    r.exit_status = exit_status(rep.verdict);
   } catch (const io::InputError& e) {
     r.verdict = "invalid";
     r.error = e.what();  // "field: problem"
@@ -43,8 +43,9 @@ int severity(int exit_status) {
   switch (exit_status) {
     case 0: return 0;
     case 3: return 1;
-    case 1: return 2;
-    default: return 3;
+    case 4: return 2;  // undecided: no escape proven, but no cage either
+    case 1: return 3;
+    default: return 4;
   }
 }
 }  // namespace

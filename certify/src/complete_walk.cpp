@@ -26,6 +26,7 @@
 #include "ics/kernel/complete.hpp"
 #include "ics/kernel/escape.hpp"
 #include "interval_numbers.hpp"
+#include "squeeze_check.hpp"
 #include "ics/io/error.hpp"
 
 namespace ics::certify::complete {
@@ -695,6 +696,50 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
   return std::nullopt;
 }
 
+/// A squeeze, proven. The proof of the step got to s_fail with `slab`: there the part of the
+/// object's component it followed (one the object can be in: the witness's chain reaches it from
+/// the object's pose) lies in the slab's orientations. If from s_fail to s* the slab's ends stay jammed and
+/// every pair meets across it (a piece), the component stays in the slab; if at s* every
+/// orientation of the slab is jammed (the three C-obstacles share a point: no hole), the
+/// component is empty at s*: the moving disc would have to pass through the object. s* is
+/// proposed where every orientation of a floating-point grid over the slab is jammed.
+std::optional<Witness> refute_squeeze(Prover& pr, const Motion& m, const Slab& slab, double s_fail, double witness) {
+  pr.new_budget();
+  const double a = slab.whole ? 0.0 : slab.a, b = slab.whole ? 2 * M_PI : slab.b;
+  for (double frac : {1e-6, 1e-4, 1e-3, 1e-2, 3e-2, 0.1, 0.3, 1.0}) {
+    const double s_star = std::min(1.0, s_fail + frac * (1 - s_fail));
+    const k::CompleteSlices sl(pr.scene_at(m, s_star));
+    double most = -INFINITY;  // the largest jam margin on the grid (a hole where positive)
+    constexpr int kGrid = 256;
+    for (int i = 0; i <= kGrid; ++i) most = std::max(most, sl.jam_margin(a + (b - a) * i / kGrid));
+    if (!(most < 0)) continue;
+    // Just past the squeeze the jam is shallow and the arc's boxes cannot show it; further on
+    // it is deeper, and the piece longer: each s* where the grid is jammed is tried.
+    const bool pc = pr.piece(m, slab, s_fail, s_star);
+    const bool ja = pc && pr.jam_arc(m, a, b, s_star);
+    if (!pc) break;  // the slab does not hold that far: nor further
+    if (!ja) continue;
+    Witness w;
+    w.kind = "squeeze";
+    w.s = s_star;
+    w.theta = witness;  // the orientation the proof followed to s_fail
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "the part of the object's hole the proof followed (the object can be there) is proven to stay "
+                  "in the orientations [%.6g, %.6g] from s = %.9g to %.9g, and at %.9g every one of them is "
+                  "jammed: no room is left for the object there",
+                  a, b, s_fail, s_star, s_star);
+    w.note = buf;
+    w.amount = -most;
+    if (m.k >= 0) {
+      const k::Scene world = pr.world_scene_at(m, s_star);
+      w.disc_x = world.discs[m.k].x(), w.disc_y = world.discs[m.k].y();
+    }
+    return w;
+  }
+  return std::nullopt;
+}
+
 /// The hole at orientation `mid` at the start of step m is the object's: the hole at the object's
 /// orientation through the first step (start_hole), then, step by step, the hole on the arc from
 /// the previous reference to the slab's middle at the step's start and on a box around that
@@ -771,8 +816,10 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
   if (at_start.status != k::CompleteStatus::Collides) slab = prove_start(pr, q, pose, theta0);
   const bool start_ok = slab.has_value();
   if (!start_ok) {
-    rep.start = Verdict::Refuted;
     const k::CompleteCage& c = at_start;
+    // Refuted where the kernel finds no cage at the start, undecided where it does and the
+    // certificates could not prove it.
+    rep.start = c.caged() ? Verdict::Undecided : Verdict::Refuted;
     // As for the paper's criterion: a plan that starts uncaged needs approach steps.
     if (!c.caged() && first == 0)
       throw io::InputError("steps", "the plan does not start caged (complete criterion: " + c.message +
@@ -784,7 +831,7 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
       w.theta = theta0;
     }
     rep.start_witness = w;
-    rep.verdict = Verdict::Refuted;
+    rep.verdict = rep.start;
     rep.first_failure = static_cast<int>(first);
   }
   // The caged steps certified so far and the slab's middle at the start of each: the chain a
@@ -793,6 +840,9 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
   std::vector<double> mids;
   // Where the object's hole is: at the start its own orientation (it is there, enclosed).
   double witness = theta0;
+  // Every reachable part of the hole, in floating point (squeeze_check.hpp): the proof follows
+  // one; a step where the kernel sees another shrink to nothing is not certified.
+  std::optional<k::ReachableSet> reach = start_reach(at_start, theta0);
   const bool immobilizing_start = at_start.caged() && at_start.hi - at_start.lo < 1e-6;
   for (size_t i = first; i < plan.steps.size(); ++i) {
     const auto& st = plan.steps[i];
@@ -803,9 +853,9 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
     m.to = lf.local(QPoint{exact::rational(st.to[0].text), exact::rational(st.to[1].text)});
     const long boxes0 = pr.boxes;
     pr.high_precision = false;
-    if (rep.start == Verdict::Refuted || (rep.first_failure && *rep.first_failure < sr.index)) {
+    if (rep.start != Verdict::Certified || (rep.first_failure && *rep.first_failure < sr.index)) {
       // After a failure the cage is not known: the later steps are not decided.
-      sr.verdict = Verdict::Refuted;
+      sr.verdict = Verdict::Undecided;
       sr.witness = unproven("after an earlier failure", 0);
     } else {
       double s_fail = 0;
@@ -815,12 +865,28 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
                           ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note)
                           : prove_step(pr, m, *slab, witness, &s_fail);
       if (!note.empty()) rep.note += (rep.note.empty() ? "" : "; ") + note;
-      if (ok) {
+      const SqueezeCheck squeeze =
+          ok ? check_reachable_parts(pr.scene_at(m, 0), pr.scene_at(m, 1), m.k, witness, reach) : SqueezeCheck{};
+      if (squeeze.squeezed) {
+        // The proof holds for the part it followed; the object may be in the other.
+        Witness w = unproven("", squeeze.s);
+        char buf[400];
+        std::snprintf(buf, sizeof buf,
+                      "the floating-point walk of every reachable part of the hole sees one (about theta = %.6g) "
+                      "shrink to nothing at s = %.6g: a squeeze of the object if it is there, which the proof "
+                      "(following the part at theta = %.6g) does not cover",
+                      squeeze.theta, squeeze.s, witness);
+        w.note = buf;
+        const k::Scene at = pr.world_scene_at(m, squeeze.s);
+        w.disc_x = at.discs[st.disc].x(), w.disc_y = at.discs[st.disc].y();
+        w.theta = witness;  // as for every `unproven` witness: the part the proof followed
+        sr.verdict = Verdict::Undecided;
+        sr.witness = w;
+      } else if (ok) {
         sr.verdict = Verdict::Certified;
         done.push_back(m);
         mids.push_back(mid);
       } else {
-        sr.verdict = Verdict::Refuted;
         std::optional<Witness> w;
         if (done.empty()) {
           const k::Pose p0 = start_scene.object_pose;
@@ -838,6 +904,20 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
             return *chain;
           });
         }
+        if (!w) w = refute_squeeze(pr, m, *slab, s_fail, witness);
+        // From where the proof stopped: there the hole at the proof's witness is one the object
+        // can be in (the proof followed it from the object's own, piece by piece: a hole at a
+        // fixed orientation through each piece, linked at the pieces' ends by the hole on the arc
+        // between), then at that orientation to s*. For a hole that has drifted off the slab's
+        // middle since the step's start (a merge late in a long move, say). Not from an
+        // immobilizing start, where the first step's chain begins at a small s only.
+        if (!w && !(done.empty() && immobilizing_start))
+          w = refute(pr, m, witness, s_fail, nullptr, options.escape_paths,
+                     [&](double s_star) -> std::optional<std::string> {
+                       if (!pr.hole_on(m, witness - kRefEps, witness + kRefEps, s_fail, s_star)) return std::nullopt;
+                       return "; the object's hole is followed by the proof's witness to s = " + shortest(s_fail) +
+                              ", then at its orientation";
+                     });
         if (!w) {
           // Where the proof stopped: the moving disc there (the user's coordinates) and the
           // orientation of the hole the walk followed.
@@ -846,6 +926,7 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
           w->disc_x = at.discs[st.disc].x(), w->disc_y = at.discs[st.disc].y();
           w->theta = witness;
         }
+        sr.verdict = w->kind == "unproven" ? Verdict::Undecided : Verdict::Refuted;
         sr.witness = *w;
       }
     }
@@ -855,7 +936,7 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
     if (const k::CompleteCage c = k::hole_interval(pr.scene_at(m, 1), slab ? slab->mid : theta0); c.caged())
       sr.min_margin = c.margin;
     q[st.disc] = m.to;
-    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    if (!caged(sr.verdict) && !rep.first_failure) rep.first_failure = sr.index;
     rep.verdict = worse(rep.verdict, sr.verdict);
     rep.steps.push_back(sr);
     if (options.progress) options.progress(i + 1, plan.steps.size());
@@ -872,17 +953,17 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
                          Report& rep, const CertifyOptions& options) {
   const Report before = rep;
   walk_caged_steps(plan, f, q, first, rep, options, false);
-  if (rep.verdict != Verdict::Refuted || rep.start == Verdict::Refuted || !rep.first_failure) return;
+  if (caged(rep.verdict) || rep.start != Verdict::Certified || !rep.first_failure) return;
   const StepReport& failed = rep.steps[*rep.first_failure];
-  if (failed.witness && failed.witness->kind == "escape") return;  // proven: nothing to add
+  if (failed.verdict == Verdict::Refuted) return;  // proven (an escape or a squeeze): nothing to add
   // Unproven: the slabs' ends may have been chosen where a hole opened later, between them and
   // the object's (no transition to a slab without it is then jammed); the walk once more with
   // the ends nearer the hole, kept if it gets further.
   Report again = before;
   walk_caged_steps(plan, f, q, first, again, options, true);
   if (proven_steps(again) > proven_steps(rep) ||
-      (again.verdict == Verdict::Refuted && proven_steps(again) == proven_steps(rep) &&
-       again.steps[*again.first_failure].witness && again.steps[*again.first_failure].witness->kind == "escape"))
+      (!caged(again.verdict) && proven_steps(again) == proven_steps(rep) &&
+       again.steps[*again.first_failure].verdict == Verdict::Refuted))
     rep = again;
 }
 

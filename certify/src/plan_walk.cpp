@@ -19,9 +19,20 @@ const char* to_string(Verdict v) {
   switch (v) {
     case Verdict::Certified: return "certified";
     case Verdict::Critical: return "critical";
+    case Verdict::Undecided: return "undecided";
     case Verdict::Refuted: return "refuted";
   }
   return "?";
+}
+
+int exit_status(Verdict v) {
+  switch (v) {
+    case Verdict::Certified: return 0;
+    case Verdict::Critical: return 3;
+    case Verdict::Undecided: return 4;
+    case Verdict::Refuted: return 1;
+  }
+  return 1;
 }
 
 const char* to_string(DecidedBy d) { return d == DecidedBy::Filter ? "filter" : "exact"; }

@@ -25,7 +25,7 @@ std::string first_failure(const certify::Report& r, const io::PlanSpec& written)
       if (st.witness) where += ": " + st.witness->kind;
       break;
     }
-  if (r.start != certify::Verdict::Certified && (!r.first_failure || r.start == certify::Verdict::Refuted))
+  if (r.start != certify::Verdict::Certified && (!r.first_failure || !certify::caged(r.start)))
     where = "the start of the caged steps" + std::string(r.start_witness ? ": " + r.start_witness->kind : "");
   return std::string("the planned plan is ") + certify::to_string(r.verdict) + " by the exact certifier at " + where;
 }

@@ -248,12 +248,13 @@ TEST_CASE("complete certifier: one step 1e-20 below and above the exact MaxICS w
       CHECK(rep.verdict == Verdict::Certified);
       CHECK(rep.note.find("paper's criterion") != std::string::npos);
     } else {
-      CHECK(rep.verdict == Verdict::Refuted);
       REQUIRE(rep.steps[0].witness);
       INFO("witness " << rep.steps[0].witness->kind << ": " << rep.steps[0].witness->note);
       // Past by 1e-20 the cage is broken, but the escape is below what the certificates resolve
-      // (orientations and travel are proposed in doubles): refuted as not proven caged.
-      CHECK((rep.steps[0].witness->kind == "unproven" || rep.steps[0].witness->kind == "escape"));
+      // (orientations and travel are proposed in doubles): undecided (never certified), or
+      // refuted where an escape is proven.
+      if (rep.steps[0].witness->kind == "escape") CHECK(rep.verdict == Verdict::Refuted);
+      else CHECK((rep.steps[0].witness->kind == "unproven" && rep.verdict == Verdict::Undecided));
     }
   }
 }
@@ -552,6 +553,8 @@ TEST_CASE("regression: a move closing exactly onto immobilization was refuted un
   REQUIRE(boxes.steps[1].witness);
   const certify::Witness& w = *boxes.steps[1].witness;
   CHECK(w.kind == "unproven");
+  CHECK(boxes.steps[1].verdict == Verdict::Undecided);  // not proven caged, and no escape claimed
+  CHECK(boxes.verdict == Verdict::Undecided);
   // Where the proof stopped: disc 0 on its segment from (2, -0.5) to (2, 0) at that s.
   CHECK(w.disc_x == Approx(2.0));
   CHECK(w.disc_y == Approx(-0.5 + 0.5 * w.s).margin(1e-12));
@@ -579,16 +582,22 @@ TEST_CASE("regression: a complete plan whose closing move crushes a hole split o
   // planned before the kernel's walk carried every reachable part: an earlier move split the object's
   // hole in two (near -0.5 and 1.8 rad), and step 9 (translate: close disc 1) shrinks the second
   // to nothing (tests/kernel: the reachable hole that vanished). The object may be in either: the
-  // plan must not be certified. (The certifier follows one part with its witness: here that part,
-  // which it cannot prove past s = 0.61; following the other, it would not see the squeeze.)
+  // plan must not be certified. The certifier follows one part with its witness: here that part,
+  // which it could not prove past s = 0.61 (then 0.77, `unproven`); since 2026-12-19 the squeeze of
+  // that part is proven (the object can be there: the witness's chain reaches it), past where the
+  // kernel's jam-margin grid sees the hole vanish (0.77 of the move).
   const io::PlanSpec plan =
       io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-squeezes-split-hole.json");
   REQUIRE(plan.steps.size() == 28);
   const certify::Report rep = certify::certify_plan(plan);
   CHECK(rep.criterion == kernel::Criterion::Complete);
-  CHECK(rep.verdict != Verdict::Certified);
+  CHECK(rep.verdict == Verdict::Refuted);
   REQUIRE(rep.first_failure);
   CHECK(*rep.first_failure == 9);
+  REQUIRE(rep.steps[9].witness);
+  CHECK(rep.steps[9].witness->kind == "squeeze");
+  CHECK(rep.steps[9].witness->s > 0.75);
+  CHECK(rep.steps[9].witness->s < 0.8);
   // The kernel's walk from the two holes at the step's start agrees: a squeeze on the way.
   kernel::Scene s = scene_before_step(plan, 9);
   REQUIRE(plan.steps[8].object_pose);
@@ -664,4 +673,78 @@ TEST_CASE("regression: a pair parted inside the slab beside a shallow band next 
   const certify::Report rep = certify::certify_plan(plan);
   CHECK(rep.criterion == kernel::Criterion::Complete);
   CHECK(rep.verdict == Verdict::Certified);
+}
+
+TEST_CASE("regression: a closing move taken past the immobilizing grasp was not refuted (the squeeze is proven now)",
+          "[certify][complete][regression]") {
+  // The first four moves of pentagon-complete-plan-hole-beside-slab-end.json, the fourth (rotate:
+  // close disc 0) lengthened 1.5 times: at 2/3 of it the discs immobilize the object, and past
+  // that there is no room for it. Neither a cage nor an escape could be proven: the verdict was
+  // `refuted` with witness `unproven` (claiming more than was shown), then `undecided`. Now the
+  // squeeze is proven: the object's component stays in a slab whose every orientation is jammed.
+  const std::string cases = ICS_TEST_CASES;
+  const io::PlanSpec plan = io::load_plan(cases + "/pentagon-complete-plan-closing-move-past-immobilization.json");
+  REQUIRE(plan.steps.size() == 4);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Refuted);
+  REQUIRE(rep.first_failure);
+  CHECK(*rep.first_failure == 3);
+  REQUIRE(rep.steps[3].witness);
+  const certify::Witness& w = *rep.steps[3].witness;
+  INFO(w.kind << ": " << w.note);
+  REQUIRE(w.kind == "squeeze");
+  // The move as planned (2/3 of this one) is certified: the squeeze must lie past it.
+  io::PlanSpec planned = io::load_plan(cases + "/pentagon-complete-plan-hole-beside-slab-end.json");
+  planned.steps.resize(4);
+  CHECK(certify::certify_plan(planned).verdict == Verdict::Certified);
+  CHECK(w.s > 2.0 / 3);
+  CHECK(w.s < 0.7);
+  // An independent sampler (direct polygon-disc distances, tests/support) finds free poses between
+  // the discs around the followed orientation at the start of the move, and none at the squeeze.
+  kernel::Scene at = scene_before_step(plan, 3);
+  const Vec2 from = at.discs[0], to(plan.steps[3].to[0].value, plan.steps[3].to[1].value);
+  CHECK(oracle::free_poses_between_discs(at, w.theta - 0.4, w.theta + 0.4, 80) > 0);
+  at.discs[0] = from + w.s * (to - from);
+  CHECK(oracle::free_poses_between_discs(at, w.theta - 0.4, w.theta + 0.4, 80) == 0);
+  CHECK(w.disc_x == Approx(at.discs[0].x()).epsilon(1e-12));
+  CHECK(w.disc_y == Approx(at.discs[0].y()).epsilon(1e-12));
+}
+
+TEST_CASE("regression: an escape through a merge late in a long move was not proven (the hole had left the slab's middle)",
+          "[certify][complete][regression]") {
+  // The first four moves of nonagon-complete-plan-replanned.json (a nonagon at 1e6, scale 1e3),
+  // the fourth (translate: move disc 1) lengthened twice: past the complete MaxICS, where the
+  // object's interval merges with one that opens. The refutation of a later step looked for the
+  // hole at the slab's middle at the step's start, where there was none by then: `unproven` at
+  // s = 0.58. It now also starts where the proof stopped, from the proof's witness.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-release-past-merge.json");
+  REQUIRE(plan.steps.size() == 4);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Refuted);
+  REQUIRE(rep.first_failure);
+  CHECK(*rep.first_failure == 3);
+  REQUIRE(rep.steps[3].witness);
+  const certify::Witness& w = *rep.steps[3].witness;
+  INFO(w.kind << ": " << w.note);
+  REQUIRE(w.kind == "escape");
+  // The kernel's walk agrees that the cage breaks inside the move, before the proven escape.
+  const kernel::Scene before = scene_before_step(plan, 3);
+  const Vec2 to(plan.steps[3].to[0].value, plan.steps[3].to[1].value);
+  const double length = (to - before.discs[1]).norm();
+  REQUIRE(plan.steps[2].object_pose);
+  kernel::Scene posed = before;
+  const auto& pose = *plan.steps[2].object_pose;
+  posed.object_pose = {pose[0].value, pose[1].value, pose[2].value};
+  const kernel::CompleteMaxIcs walk = kernel::max_ics_complete(posed, 1, (to - before.discs[1]) / length);
+  REQUIRE(walk.status == kernel::MaxIcsStatus::Ok);
+  CHECK(walk.max_ics < w.s * length);
+  // The escape path, sampled against the discs where the escape is proven.
+  REQUIRE_FALSE(w.path.empty());
+  kernel::Scene at = before;
+  at.discs[1] = {w.disc_x, w.disc_y};
+  const double d = kernel::diameter(at.polygon);
+  const oracle::PathCheck pc = sampled_path(at, w);
+  CHECK(pc.min_clearance > -1e-9 * d);  // the rounding of coordinates near 1e6
+  CHECK(pc.end_distance > 2.9 * d);
 }

@@ -103,6 +103,21 @@ s=plan[\"scene\"]; s[\"discs\"][plan[\"steps\"][0][\"disc\"]]=w[\"disc_position\
 json.dump(s, open(sys.argv[3], \"w\")); json.dump(w[\"path\"], open(sys.argv[4], \"w\"))" \
     "$tmp/past-report.json" "$tmp/past.json" "$tmp/past-scene.json" "$tmp/past-path.json" &&
     $py "$here/check_path.py" "$tmp/past-scene.json" "$tmp/past-path.json" --from-second'
+# A plan the certificates cannot decide (the first four moves of a certified nonagon plan, the
+# fourth, a release, made three times as long: the kernel's walk sees the cage break, but neither
+# an escape nor a squeeze is proven): `undecided`, exit 4, never `refuted`. The moves before it are
+# certified. (A limit of the certificates: should they decide it one day, take another such plan.)
+# A batch with it and a refuted plan: the worst, 1.
+und="$here/../certify/cases/nonagon-complete-plan-release-undecided.json"
+"$ics" certify "$und" --json > "$tmp/und.json"; st=$?
+ok '[ $st -eq 4 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1])); s=r[\"steps\"]
+assert r[\"verdict\"]==\"undecided\" and r[\"first_failure\"]==3 and r[\"start\"]==\"certified\", r[\"verdict\"]
+assert [x[\"verdict\"] for x in s]==[\"certified\"] * 3 + [\"undecided\"]
+assert s[3][\"witness\"][\"kind\"]==\"unproven\"" "$tmp/und.json"'
+"$ics" certify "$und" "$tmp/past.json" \
+    --criterion complete > "$tmp/und-batch.jsonl"; st=$?
+ok '[ $st -eq 1 ] && $py -c "import json,sys; r=[json.loads(l) for l in open(sys.argv[1])]
+assert [(x[\"verdict\"], x[\"exit_status\"]) for x in r]==[(\"undecided\", 4), (\"refuted\", 1)], r" "$tmp/und-batch.jsonl"'
 # Options the complete criterion does not take: exit 2.
 # --exact-only: every box in MPFI (no Interval_nt filter first): the same verdict.
 "$ics" certify "$tmp/r10.json" --criterion complete --exact-only --json > "$tmp/r10-mpfi.json"; st=$?

@@ -30,6 +30,12 @@ cat > "$tmp/past.json" <<'JSON'
  "steps": [{"disc": 0, "to": ["1/2", "-0.5"]}]}
 JSON
 "$ics" certify "$tmp/past.json" --json --criterion complete > "$tmp/report-complete-escape.json" || true
+# A plan the complete criterion's certificates cannot decide (verdict "undecided").
+"$ics" certify "$root/tests/certify/cases/nonagon-complete-plan-release-undecided.json" --json \
+    > "$tmp/report-complete-undecided.json" || true
+# A squeeze (witness "squeeze").
+"$ics" certify "$root/tests/certify/cases/pentagon-complete-plan-closing-move-past-immobilization.json" --json \
+    > "$tmp/report-complete-squeeze.json" || true
 "$ics" maxics "$root/data/paper-triangle.json" --disc 0 --dir 0,-1 --criterion complete --exact --json > "$tmp/out-maxics-complete-exact.json"
 # The other JSON the tool prints: maxics (three ways), caged, escape, batch records, errors.
 "$ics" maxics "$root/data/pentagon-loose.json" --disc 0 --dir 1,-2 --json > "$tmp/out-maxics-fp.json"

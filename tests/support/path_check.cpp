@@ -51,4 +51,32 @@ PathCheck check_path(const kernel::Scene& s, const std::vector<kernel::Pose>& pa
   return out;
 }
 
+namespace {
+double side(const kernel::Vec2& a, const kernel::Vec2& b, const kernel::Vec2& p) {
+  return (b.x() - a.x()) * (p.y() - a.y()) - (b.y() - a.y()) * (p.x() - a.x());
+}
+}  // namespace
+
+long free_poses_between_discs(const kernel::Scene& s, double theta_lo, double theta_hi, int n) {
+  kernel::Vec2 lo = s.discs[0], hi = s.discs[0];
+  for (const auto& q : s.discs) lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+  long free = 0;
+  for (int k = 0; k < n; ++k) {
+    const double theta = theta_lo + (theta_hi - theta_lo) * k / (n - 1);
+    const kernel::Vec2 turned_mean = centroid_at(s.polygon, {0, 0, theta});
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const kernel::Vec2 mean(lo.x() + (hi.x() - lo.x()) * i / (n - 1), lo.y() + (hi.y() - lo.y()) * j / (n - 1));
+        const double c0 = side(s.discs[0], s.discs[1], mean), c1 = side(s.discs[1], s.discs[2], mean),
+                     c2 = side(s.discs[2], s.discs[0], mean);
+        if (!((c0 > 0 && c1 > 0 && c2 > 0) || (c0 < 0 && c1 < 0 && c2 < 0))) continue;
+        const kernel::Pose p{mean.x() - turned_mean.x(), mean.y() - turned_mean.y(), theta};
+        bool clear = true;
+        for (const auto& q : s.discs) clear = clear && distance_to_placed(s.polygon, p, q) > s.disc_radius;
+        free += clear;
+      }
+  }
+  return free;
+}
+
 }  // namespace ics::oracle

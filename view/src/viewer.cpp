@@ -41,7 +41,7 @@ window.addEventListener("error", e => { errors.push(String(e.message)); showErro
 function showErrors() { const el = document.getElementById("errors"); if (el) el.textContent = errors.join("\n"); }
 const F = DATA.frames, N = F.length - 1, R = DATA.radius, poly = DATA.polygon;
 const col = ["#d62728", "#2ca02c", "#1f77b4"];
-const verdictColour = {certified: "#1a7f37", critical: "#b35900", refuted: "#cf222e"};
+const verdictColour = {certified: "#1a7f37", critical: "#b35900", undecided: "#6e40c9", refuted: "#cf222e"};
 // Inward unit normals and offsets of the contacted edges (object frame): n . y >= c inside.
 const nrm = DATA.contact_edges.map(e => {
   const a = poly[e], b = poly[(e + 1) % poly.length], dx = b[0] - a[0], dy = b[1] - a[1], L = Math.hypot(dx, dy);

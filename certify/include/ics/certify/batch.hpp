@@ -13,13 +13,13 @@ namespace ics::certify {
 /// One plan's outcome.
 struct BatchRecord {
   std::string file;
-  std::string verdict;               ///< certified, critical, refuted, or invalid (the file could not be read)
+  std::string verdict;               ///< certified, critical, undecided, refuted, or invalid (the file could not be read)
   std::string criterion;             ///< the criterion that decided ("ics", "complete"; empty when invalid)
-  std::optional<int> first_failure;  ///< the first step that is not caged
+  std::optional<int> first_failure;  ///< the first step not proven caged
   size_t steps = 0;
   double seconds = 0.0;              ///< reading and certifying, wall clock
   std::string error;                 ///< for invalid: the one-line message
-  int exit_status = 0;               ///< of `ics certify` on this plan alone: 0, 3, 1, 2
+  int exit_status = 0;               ///< of `ics certify` on this plan alone: 0, 3, 1, 4, 2
 };
 
 /// Certifies every file with `threads` workers (each plan on one thread: CORE's pools and
@@ -29,7 +29,7 @@ std::vector<BatchRecord> certify_files(const std::vector<std::string>& paths, in
                                        const CertifyOptions& options = {},
                                        const std::function<void(const BatchRecord&)>& emit = {});
 
-/// The exit status of a batch: its worst record (invalid > refuted > critical > certified).
+/// The exit status of a batch: its worst record (invalid > refuted > undecided > critical > certified).
 int batch_exit_status(const std::vector<BatchRecord>& records);
 
 }  // namespace ics::certify

@@ -16,9 +16,18 @@ namespace ics::certify {
 enum class Verdict {
   Certified,  ///< caged at every instant, with positive margin
   Critical,   ///< caged at every instant, but some margin reaches exactly zero
+  /// Complete criterion only: neither a cage nor an escape could be proven (the box
+  /// certificates could not decide; the witness, kind "unproven", says where the proof stopped).
+  /// Never a claim that the object escapes. The paper's criterion is always decided exactly.
+  Undecided,
   Refuted,    ///< not caged at some instant (a witness says where)
 };
 const char* to_string(Verdict v);
+/// The exit status of `ics certify` for a verdict: 0 certified, 3 critical, 1 refuted,
+/// 4 undecided (2 is invalid input).
+int exit_status(Verdict v);
+/// Certified or critical: caged at every instant (proven).
+inline bool caged(Verdict v) { return v == Verdict::Certified || v == Verdict::Critical; }
 
 /// Where and why a step fails (approximations of exact values, for people).
 struct Witness {
@@ -40,8 +49,12 @@ struct Witness {
   /// at theta (proven); `path` is an escape path of scene poses (x, y, theta) found in floating
   /// point for that configuration and checked by sampling (empty when none was found).
   std::vector<std::array<double, 3>> path;
-  /// Complete criterion, kinds "unproven" and "not-caged": what could not be shown, in words
-  /// ("unproven" where the proof stopped: s, the moving disc there, theta the followed hole's).
+  /// Complete criterion, kind "squeeze" (proven): at s no orientation the object's component can
+  /// be in has a hole (the moving disc would have to pass through the object); `amount` is how
+  /// deep the jam is there at least, in floating point.
+  /// Complete criterion, kinds "unproven", "not-caged" and "squeeze": what could (not) be shown,
+  /// in words ("unproven" where the proof stopped: s, the moving disc there, theta the followed
+  /// hole's).
   std::string note;
 };
 

@@ -14,7 +14,7 @@ namespace ics::view {
 /// smallest margin and deciding stage (from certify::Report, or read from `ics certify --json`).
 struct VerdictInfo {
   std::string source;   ///< where it comes from ("ics certify (interval filter, then exact)", a file name)
-  std::string verdict;  ///< "certified", "critical", "refuted"
+  std::string verdict;  ///< "certified", "critical", "undecided", "refuted"
   std::string start;    ///< the start's verdict
   struct Step {
     std::string verdict;
