@@ -205,17 +205,21 @@ int run_exact_complete_maxics(const std::string& path, int disc, const std::stri
   const io::SceneSpec spec = io::load_scene(path);
   const auto [dx, dy] = exact_direction(dir_text);
   const certify::ExactMaxIcs r = certify::exact_complete_max_ics(spec, disc, dx, dy);
-  const std::string words = "the object passes between discs " + std::to_string(r.i) + " and " + std::to_string(r.j);
+  const bool squeeze = r.event == "squeeze";
+  const std::string words = squeeze ? "the hole shrinks to nothing: the object is squeezed"
+                                    : "the object passes between discs " + std::to_string(r.i) + " and " +
+                                          std::to_string(r.j);
   if (as_json) {
     json j{{"max_ics", r.value},   {"interval", {r.lo, r.hi}},  {"criterion", "complete"},
            {"disc", disc},         {"arithmetic", "exact"},     {"decided_by", certify::to_string(r.decided_by)},
            {"fp_max_ics", r.value_double}};
-    j["event"] = {{"kind", r.event}, {"pair", {r.i, r.j}}, {"description", words}};
+    j["event"] = {{"kind", r.event}, {"description", words}};
+    if (!squeeze) j["event"]["pair"] = {r.i, r.j};
     print_json(j);
   } else {
     std::printf("MaxICS = %s (complete criterion, rigorous bracket [%s, %s]: a certified move to the lower end, a "
-                "proven escape below the upper)\nevent: %s\n",
-                r.value.c_str(), r.lo.c_str(), r.hi.c_str(), words.c_str());
+                "proven %s below the upper)\nevent: %s\n",
+                r.value.c_str(), r.lo.c_str(), r.hi.c_str(), squeeze ? "squeeze" : "escape", words.c_str());
   }
   return 0;
 }

@@ -2,7 +2,12 @@
 // same plans, the rigorous bracket of the complete MaxICS against the exact ICS MaxICS.
 #include <benchmark/benchmark.h>
 
+#include <optional>
+#include <string>
+
+#include "../certify/src/squeeze_check.hpp"
 #include "ics/certify/certify.hpp"
+#include "ics/kernel/complete.hpp"
 #include "ics/io/plan_io.hpp"
 #include "ics/planner/manipulation.hpp"
 #include "one_step.hpp"
@@ -39,12 +44,14 @@ static void BM_CertifyIcsDemoPlan(benchmark::State& state) {
 }
 BENCHMARK(BM_CertifyIcsDemoPlan)->Unit(benchmark::kMillisecond);
 
+/// Arg 1: with the floating-point walk of every reachable part beside the proof (the default), 0: the proof alone.
 static void BM_CertifyCompleteBoxesDemoPlan(benchmark::State& state) {
-  const certify::CertifyOptions o = boxes_only();
+  certify::CertifyOptions o = boxes_only();
+  o.walk_every_part = state.range(0) != 0;
   for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(demo_plan(), o).verdict);
   state.counters["steps"] = static_cast<double>(demo_plan().steps.size());
 }
-BENCHMARK(BM_CertifyCompleteBoxesDemoPlan)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CertifyCompleteBoxesDemoPlan)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 static void BM_CertifyCompleteBoxesPastIcs(benchmark::State& state) {
   const io::PlanSpec p = triangle_step(0.40);  // past the paper's MaxICS, inside the complete one
@@ -71,3 +78,44 @@ static void BM_ExactCompleteMaxIcsTriangle(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(certify::exact_complete_max_ics(s, 1, {"0", 0.0}, {"1", 1.0}).value);
 }
 BENCHMARK(BM_ExactCompleteMaxIcsTriangle)->Unit(benchmark::kMillisecond);
+
+namespace {
+/// A 68-move complete plan of a random heptagon (tests/certify/cases), as a plan file reads it.
+const io::PlanSpec& heptagon_plan() {
+  static const io::PlanSpec p =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/heptagon-complete-plan-pair-parts-inside-slab.json");
+  return p;
+}
+}  // namespace
+
+// The whole complete certification of a planner's plan (the paper's certifier first, then boxes).
+static void BM_CertifyCompleteHeptagonPlan(benchmark::State& state) {
+  certify::CertifyOptions o;
+  o.walk_every_part = state.range(0) != 0;
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(heptagon_plan(), o).verdict);
+  state.counters["steps"] = static_cast<double>(heptagon_plan().steps.size());
+}
+BENCHMARK(BM_CertifyCompleteHeptagonPlan)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+// Its part that is floating point: the kernel's walk of every reachable part through each caged
+// step (squeeze_check.hpp), here on the file's coordinates (the certifier uses its local frame).
+static void BM_SqueezeCheckHeptagonPlan(benchmark::State& state) {
+  const io::PlanSpec& p = heptagon_plan();
+  for (auto _ : state) {
+    kernel::Scene s = io::to_kernel(p.scene);
+    std::optional<kernel::ReachableSet> reach;
+    bool started = false;
+    int squeezed = 0;
+    for (const io::StepSpec& st : p.steps) {
+      kernel::Scene after = s;
+      after.discs[st.disc] = {st.to[0].value, st.to[1].value};
+      if (!st.approach) {
+        if (!started) reach = certify::complete::start_reach(kernel::caged(s), s.object_pose.theta), started = true;
+        squeezed += certify::complete::check_reachable_parts(s, after, st.disc, s.object_pose.theta, reach).squeezed;
+      }
+      s = after;
+    }
+    benchmark::DoNotOptimize(squeezed);
+  }
+}
+BENCHMARK(BM_SqueezeCheckHeptagonPlan)->Unit(benchmark::kMillisecond)->Iterations(3);

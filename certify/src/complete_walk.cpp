@@ -842,7 +842,8 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
   double witness = theta0;
   // Every reachable part of the hole, in floating point (squeeze_check.hpp): the proof follows
   // one; a step where the kernel sees another shrink to nothing is not certified.
-  std::optional<k::ReachableSet> reach = start_reach(at_start, theta0);
+  std::optional<k::ReachableSet> reach =
+      options.walk_every_part ? start_reach(at_start, theta0) : std::optional<k::ReachableSet>();
   const bool immobilizing_start = at_start.caged() && at_start.hi - at_start.lo < 1e-6;
   for (size_t i = first; i < plan.steps.size(); ++i) {
     const auto& st = plan.steps[i];
@@ -982,9 +983,10 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
   const double norm = std::hypot(vx.doubleValue(), vy.doubleValue());
   const k::CompleteMaxIcs fp = k::max_ics_complete(ks, disc, k::Vec2(vx.doubleValue(), vy.doubleValue()) / norm);
   if (fp.status != k::MaxIcsStatus::Ok) throw io::InputError("discs", fp.message);
-  if (fp.event.kind != k::CompleteMotionEvent::Kind::Opening && fp.event.kind != k::CompleteMotionEvent::Kind::Merge)
-    throw io::InputError("--dir", std::string("the complete MaxICS along this direction ends by \"") +
-                                      k::to_string(fp.event.kind) + "\": only openings are bracketed so far");
+  if (fp.event.kind == k::CompleteMotionEvent::Kind::Limit)
+    throw io::InputError("--dir", "the object stays caged under the complete criterion along this direction as far as "
+                                  "the search goes (" + std::to_string(fp.max_ics) + "): nothing to bracket");
+  const bool squeeze = fp.event.kind == k::CompleteMotionEvent::Kind::Vanishes;
   const double theta0 = scene.object_pose[2].value;
   Prover pr(scene, body, lf, pose, q);
   const double t_guess = fp.max_ics / norm;  // travel in units of |(dx, dy)|
@@ -1006,9 +1008,14 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     };
     if (!first_step(lo, *slab, w_lo)) continue;
     if (first_step(hi, s_hi, w_hi)) continue;
-    const std::optional<Witness> w = refute(pr, hi, theta0, s_fail, nullptr, false, [&](double s_star) {
-      return start_hole(pr, hi, pose, theta0, s_star) ? std::optional<std::string>("") : std::nullopt;
-    });
+    // An opening (or a merge with one): a proven escape; a hole that shrinks to nothing: a
+    // proven squeeze of the part the proof followed (from an immobilizing start only past the
+    // small s where its chain begins: not tried).
+    const std::optional<Witness> w =
+        squeeze ? (immobilizing ? std::nullopt : refute_squeeze(pr, hi, s_hi, s_fail, w_hi))
+                : refute(pr, hi, theta0, s_fail, nullptr, false, [&](double s_star) {
+                    return start_hole(pr, hi, pose, theta0, s_star) ? std::optional<std::string>("") : std::nullopt;
+                  });
     if (!w) continue;
     ExactMaxIcs r;
     // The bracket in length: t_lo |v| from below, s* t_hi |v| from above (MPFI, outward).
@@ -1021,7 +1028,7 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     const int digits = std::max(1, static_cast<int>(std::floor(-std::log10((hi_d - lo_d) / hi_d))));
     r.value = exact::rounded_decimal(rational_of_double(0.5 * (lo_d + hi_d)), digits);
     r.value_double = fp.max_ics;
-    r.event = "opening";
+    r.event = squeeze ? "squeeze" : "opening";
     r.i = w->i, r.j = w->j;
     r.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
     return r;

@@ -2,6 +2,7 @@
 // against the floating-point complete MaxICS on random grasps, escape paths by sampling, plans.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <string>
 
@@ -747,4 +748,35 @@ TEST_CASE("regression: an escape through a merge late in a long move was not pro
   const oracle::PathCheck pc = sampled_path(at, w);
   CHECK(pc.min_clearance > -1e-9 * d);  // the rounding of coordinates near 1e6
   CHECK(pc.end_distance > 2.9 * d);
+}
+
+TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the paper's exact immobilization",
+          "[certify][complete][oracle]") {
+  // The pentagon plan's fourth move (rotate: close disc 0) from where the first three leave the
+  // discs and the object: its complete MaxICS ends where the hole shrinks to nothing, which is where
+  // the paper's criterion ends it too, exactly: the grasp immobilizes the object there (the exact
+  // certifier's MaxICS, event "immobilized": another code path, exact algebraic numbers). It was
+  // refused ("only openings are bracketed"); the upper end is now a proven squeeze.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-hole-beside-slab-end.json");
+  io::SceneSpec scene = plan.scene;
+  for (int i = 0; i < 3; ++i) (*scene.discs)[plan.steps[i].disc] = plan.steps[i].to;
+  REQUIRE(plan.steps[2].object_pose);
+  scene.object_pose = *plan.steps[2].object_pose;
+  const auto& from = (*scene.discs)[0];
+  const auto& to = plan.steps[3].to;
+  REQUIRE(plan.steps[3].disc == 0);
+  char bx[40], by[40];
+  std::snprintf(bx, sizeof bx, "%.17g", to[0].value - from[0].value);
+  std::snprintf(by, sizeof by, "%.17g", to[1].value - from[1].value);
+  const io::Number dx{bx, std::stod(bx)}, dy{by, std::stod(by)};
+  const certify::ExactMaxIcs paper = certify::exact_max_ics(scene, 0, dx, dy, 20);
+  CHECK(paper.event == "immobilized");
+  const certify::ExactMaxIcs complete = certify::exact_complete_max_ics(scene, 0, dx, dy);
+  CHECK(complete.event == "squeeze");
+  const double lo = std::stod(complete.lo), hi = std::stod(complete.hi), exact = std::stod(paper.value);
+  INFO("complete [" << complete.lo << ", " << complete.hi << "], paper " << paper.value);
+  CHECK(lo <= exact);
+  CHECK(exact <= hi);
+  CHECK((hi - lo) / hi < 2e-3);
 }

@@ -125,6 +125,11 @@ struct CertifyOptions {
   /// Complete criterion: boxes one step (or one refutation) may try before it is given up as
   /// unproven (a step that creeps along a zero margin would subdivide without end).
   long box_budget = 400000;
+  /// Complete criterion: beside the proof (which follows one part of a split hole), walk every
+  /// reachable part in floating point (the kernel's max_ics_complete) and leave a step where one
+  /// shrinks to nothing `undecided`. Costs about as much as the proof on closing moves (a plan
+  /// of 68 moves: 1.8 s against 1.0 s); off: the proof alone.
+  bool walk_every_part = true;
 };
 
 /// Certifies a plan as written: each caged step goes through the interval filter first and to
@@ -152,9 +157,10 @@ ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& d
                           bool exact_only = false);
 
 /// The complete criterion's MaxICS of disc k along (dx, dy), bracketed rigorously: a certified
-/// one-step plan of travel `lo` and a proven escape below travel `hi` (box certificates, see
-/// certify_plan); `value` has the digits the bracket supports (about 9), `event` is "opening"
-/// with the pair. Throws io::InputError when the start is not complete-caged or no bracket is found.
+/// one-step plan of travel `lo` and a proven escape (or squeeze) below travel `hi` (box
+/// certificates, see certify_plan); `value` has the digits the bracket supports (about 9),
+/// `event` is "opening" with the pair, or "squeeze" where the object's hole shrinks to nothing
+/// (i, j = -1). Throws io::InputError when the start is not complete-caged or no bracket is found.
 ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy);
 
 /// One exactly decided degeneracy of an input: what it is, where, and what it means.
