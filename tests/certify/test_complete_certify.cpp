@@ -22,15 +22,9 @@
 using namespace ics;
 using certify::Verdict;
 using kernel::Vec2;
+using oracle::scene_before_step;
 
 namespace {
-/// The plan's scene in floating point with the discs where steps 0..k-1 leave them.
-kernel::Scene scene_before_step(const io::PlanSpec& plan, int k) {
-  kernel::Scene s = io::to_kernel(plan.scene);
-  for (int i = 0; i < k; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
-  return s;
-}
-
 using i128 = __int128;
 i128 gcd(i128 a, i128 b) {
   if (a < 0) a = -a;

@@ -6,18 +6,11 @@
 #include "../../certify/src/squeeze_check.hpp"
 #include "ics/io/plan_io.hpp"
 #include "ics/kernel/complete.hpp"
-#include "oracle.hpp"
+#include "one_step.hpp"
 
 using namespace ics;
 using kernel::Vec2;
-
-namespace {
-kernel::Scene scene_before_step(const io::PlanSpec& plan, int k) {
-  kernel::Scene s = io::to_kernel(plan.scene);
-  for (int i = 0; i < k; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
-  return s;
-}
-}  // namespace
+using oracle::scene_before_step;
 
 TEST_CASE("squeeze check: a closing move that crushes one part of a split hole is seen, the other part alone is not",
           "[certify][complete]") {

@@ -21,4 +21,10 @@ io::PlanSpec one_step_plan(const io::SceneSpec& scene, int k, const kernel::Vec2
   return p;
 }
 
+kernel::Scene scene_before_step(const io::PlanSpec& plan, int k) {
+  kernel::Scene s = io::to_kernel(plan.scene);
+  for (int i = 0; i < k; ++i) s.discs[plan.steps[i].disc] = {plan.steps[i].to[0].value, plan.steps[i].to[1].value};
+  return s;
+}
+
 }  // namespace ics::oracle

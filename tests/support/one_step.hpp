@@ -1,4 +1,5 @@
-// One-step plans for tests and benchmarks: one disc moved straight from its place in a scene.
+// One-step plans for tests and benchmarks (one disc moved straight from its place in a scene), and a
+// plan's scene before a step.
 #pragma once
 
 #include <string>
@@ -13,5 +14,8 @@ namespace ics::oracle {
 /// `criterion` as the plan file would name it ("" for none).
 io::PlanSpec one_step_plan(const io::SceneSpec& scene, int k, const kernel::Vec2& dir, double t,
                            const std::string& criterion = "");
+
+/// The plan's scene in floating point with the discs where steps 0..k-1 leave them.
+kernel::Scene scene_before_step(const io::PlanSpec& plan, int k);
 
 }  // namespace ics::oracle
