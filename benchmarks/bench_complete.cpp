@@ -77,8 +77,16 @@ BENCHMARK(BM_MaxIcsIcsCriterion)->Unit(benchmark::kMicrosecond);
 /// The whole pool per iteration (the per-instance cost varies by 100x: merges through necks).
 static void BM_MaxIcsCompleteCriterion48(benchmark::State& state) {
   const auto& pool = instances();
-  for (auto _ : state)
-    for (const Instance& in : pool) benchmark::DoNotOptimize(max_ics_complete(in.scene, in.k, in.dir).max_ics);
+  long evaluations = 0;
+  for (auto _ : state) {
+    evaluations = 0;
+    for (const Instance& in : pool) {
+      const CompleteMaxIcs m = max_ics_complete(in.scene, in.k, in.dir);
+      evaluations += m.evaluations;
+      benchmark::DoNotOptimize(m.max_ics);
+    }
+  }
+  state.counters["evaluations"] = static_cast<double>(evaluations);  // jam margins, the whole pool
 }
 BENCHMARK(BM_MaxIcsCompleteCriterion48)->Unit(benchmark::kMillisecond)->Iterations(3);
 
