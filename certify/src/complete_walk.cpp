@@ -636,11 +636,17 @@ std::optional<double> start_hole(Prover& pr, const Motion& m, const exact::Pose3
 /// (unset: the hole's centre at theta_ref).
 template <class HoleUntil>
 std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, double s_fail, const k::Pose* pose,
-                              bool with_path, HoleUntil hole_until) {
+                              bool with_path, HoleUntil hole_until, std::optional<double> s_break = std::nullopt) {
   pr.new_budget();
-  // Well past the break first: a wider gap makes the proof and the escape path easy.
-  for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) {
-    const double s_star = std::min(1.0, s_fail + frac * (1 - s_fail) + 1e-12);
+  // Just past where the kernel's walk sees the cage break, when it does (a hole that opens only
+  // for a while: a release that frees the object's turning first, then opens a pair, say); then
+  // well past where the proof stopped first: a wider gap makes the proof and the escape path easy.
+  std::vector<double> candidates;
+  if (s_break && *s_break >= s_fail)
+    for (double frac : {1e-3, 1e-2, 5e-2, 0.2}) candidates.push_back(*s_break + frac * (1 - *s_break));
+  for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) candidates.push_back(s_fail + frac * (1 - s_fail));
+  for (const double candidate : candidates) {
+    const double s_star = std::min(1.0, candidate + 1e-12);
     const k::Scene sc = pr.scene_at(m, s_star);
     const k::CompleteCage c = k::hole_interval(sc, theta_ref);
     if (c.status != k::CompleteStatus::Escapes || c.reason != k::EscapeReason::Opening) continue;
@@ -889,6 +895,8 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
         mids.push_back(mid);
       } else {
         std::optional<Witness> w;
+        // Where the kernel's walk of every reachable part sees the cage break (a proposal).
+        const std::optional<double> s_break = kernel_break(pr.scene_at(m, 0), pr.scene_at(m, 1), m.k, reach);
         if (done.empty()) {
           const k::Pose p0 = start_scene.object_pose;
           w = refute(pr, m, theta0, s_fail, &p0, options.escape_paths, [&](double s_star) -> std::optional<std::string> {
@@ -898,12 +906,12 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
             return "; the start is immobilizing: the hole at the object's orientation is proven from s = " +
                    shortest(*s_from) + " on, where the pairs' triangle encloses the object again (that the "
                    "object is still at its pose there is assumed)";
-          });
+          }, s_break);
         } else if (const std::optional<std::string> chain = hole_chain(pr, done, mids, m, mid, pose, theta0)) {
           w = refute(pr, m, mid, s_fail, nullptr, options.escape_paths, [&](double s_star) -> std::optional<std::string> {
             if (!pr.hole_on(m, mid - kRefEps, mid + kRefEps, 0, s_star)) return std::nullopt;
             return *chain;
-          });
+          }, s_break);
         }
         if (!w) w = refute_squeeze(pr, m, *slab, s_fail, witness);
         // From where the proof stopped: there the hole at the proof's witness is one the object
@@ -918,7 +926,7 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
                        if (!pr.hole_on(m, witness - kRefEps, witness + kRefEps, s_fail, s_star)) return std::nullopt;
                        return "; the object's hole is followed by the proof's witness to s = " + shortest(s_fail) +
                               ", then at its orientation";
-                     });
+                     }, s_break);
         if (!w) {
           // Where the proof stopped: the moving disc there (the user's coordinates) and the
           // orientation of the hole the walk followed.

@@ -18,6 +18,19 @@ std::optional<k::ReachableSet> set_of(const k::CompleteCage& c, double theta) {
 
 std::optional<k::ReachableSet> start_reach(const k::CompleteCage& start, double theta0) { return set_of(start, theta0); }
 
+std::optional<double> kernel_break(const k::Scene& before, const k::Scene& after, int disc,
+                                   const std::optional<k::ReachableSet>& reach) {
+  if (!reach) return std::nullopt;
+  const k::Vec2 dir = after.discs[disc] - before.discs[disc];
+  const double length = dir.norm();
+  if (!(length > 0)) return std::nullopt;
+  k::CompleteMotionOptions o;
+  o.max_travel = length / k::diameter(before.polygon);
+  const k::CompleteMaxIcs r = k::max_ics_complete(before, disc, dir, *reach, o);
+  if (r.status != k::MaxIcsStatus::Ok || r.event.kind == k::CompleteMotionEvent::Kind::Limit) return std::nullopt;
+  return r.max_ics / length;
+}
+
 SqueezeCheck check_reachable_parts(const k::Scene& before, const k::Scene& after, int disc, double witness,
                                    std::optional<k::ReachableSet>& reach) {
   SqueezeCheck out;

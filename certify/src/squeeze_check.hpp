@@ -28,6 +28,12 @@ struct SqueezeCheck {
 SqueezeCheck check_reachable_parts(const kernel::Scene& before, const kernel::Scene& after, int k, double witness,
                                    std::optional<kernel::ReachableSet>& reach);
 
+/// Where (a fraction of disc k's move from `before` to `after`) the kernel's walk from `reach`
+/// sees the cage break (an opening, a merge with one, a part that vanishes); none when it does
+/// not, or without a set. A proposal for the refutations, which prove what they claim.
+std::optional<double> kernel_break(const kernel::Scene& before, const kernel::Scene& after, int k,
+                                   const std::optional<kernel::ReachableSet>& reach);
+
 /// The set of the object's start: its complete cage's interval (the whole circle when the hole is
 /// at every orientation), none when the kernel does not find it caged.
 std::optional<kernel::ReachableSet> start_reach(const kernel::CompleteCage& start, double theta0);

@@ -705,6 +705,41 @@ TEST_CASE("regression: a closing move taken past the immobilizing grasp was not 
   CHECK(w.disc_y == Approx(at.discs[0].y()).epsilon(1e-12));
 }
 
+namespace {
+/// A plan whose last step (disc 1's) the certifier refutes with a proven escape: the kernel's walk
+/// from the object's recorded pose before it sees the cage break earlier in the step, and the
+/// escape path passes the independent sampler against the discs where the escape is proven.
+void check_proven_escape_in_last_step(const io::PlanSpec& plan) {
+  const int last = static_cast<int>(plan.steps.size()) - 1;
+  REQUIRE(plan.steps[last].disc == 1);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Refuted);
+  REQUIRE(rep.first_failure);
+  CHECK(*rep.first_failure == last);
+  REQUIRE(rep.steps[last].witness);
+  const certify::Witness& w = *rep.steps[last].witness;
+  INFO(w.kind << ": " << w.note);
+  REQUIRE(w.kind == "escape");
+  const kernel::Scene before = scene_before_step(plan, last);
+  const Vec2 to(plan.steps[last].to[0].value, plan.steps[last].to[1].value);
+  const double length = (to - before.discs[1]).norm();
+  REQUIRE(plan.steps[last - 1].object_pose);
+  kernel::Scene posed = before;
+  const auto& pose = *plan.steps[last - 1].object_pose;
+  posed.object_pose = {pose[0].value, pose[1].value, pose[2].value};
+  const kernel::CompleteMaxIcs walk = kernel::max_ics_complete(posed, 1, (to - before.discs[1]) / length);
+  REQUIRE(walk.status == kernel::MaxIcsStatus::Ok);
+  CHECK(walk.max_ics < w.s * length);
+  REQUIRE_FALSE(w.path.empty());
+  kernel::Scene at = before;
+  at.discs[1] = {w.disc_x, w.disc_y};
+  const double d = kernel::diameter(at.polygon);
+  const oracle::PathCheck pc = sampled_path(at, w);
+  CHECK(pc.min_clearance > -1e-9 * d);  // the rounding of coordinates near 1e6
+  CHECK(pc.end_distance > 2.9 * d);
+}
+}  // namespace
+
 TEST_CASE("regression: an escape through a merge late in a long move was not proven (the hole had left the slab's middle)",
           "[certify][complete][regression]") {
   // The first four moves of nonagon-complete-plan-replanned.json (a nonagon at 1e6, scale 1e3),
@@ -715,33 +750,20 @@ TEST_CASE("regression: an escape through a merge late in a long move was not pro
   const io::PlanSpec plan =
       io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-release-past-merge.json");
   REQUIRE(plan.steps.size() == 4);
-  const certify::Report rep = certify::certify_plan(plan);
-  CHECK(rep.verdict == Verdict::Refuted);
-  REQUIRE(rep.first_failure);
-  CHECK(*rep.first_failure == 3);
-  REQUIRE(rep.steps[3].witness);
-  const certify::Witness& w = *rep.steps[3].witness;
-  INFO(w.kind << ": " << w.note);
-  REQUIRE(w.kind == "escape");
-  // The kernel's walk agrees that the cage breaks inside the move, before the proven escape.
-  const kernel::Scene before = scene_before_step(plan, 3);
-  const Vec2 to(plan.steps[3].to[0].value, plan.steps[3].to[1].value);
-  const double length = (to - before.discs[1]).norm();
-  REQUIRE(plan.steps[2].object_pose);
-  kernel::Scene posed = before;
-  const auto& pose = *plan.steps[2].object_pose;
-  posed.object_pose = {pose[0].value, pose[1].value, pose[2].value};
-  const kernel::CompleteMaxIcs walk = kernel::max_ics_complete(posed, 1, (to - before.discs[1]) / length);
-  REQUIRE(walk.status == kernel::MaxIcsStatus::Ok);
-  CHECK(walk.max_ics < w.s * length);
-  // The escape path, sampled against the discs where the escape is proven.
-  REQUIRE_FALSE(w.path.empty());
-  kernel::Scene at = before;
-  at.discs[1] = {w.disc_x, w.disc_y};
-  const double d = kernel::diameter(at.polygon);
-  const oracle::PathCheck pc = sampled_path(at, w);
-  CHECK(pc.min_clearance > -1e-9 * d);  // the rounding of coordinates near 1e6
-  CHECK(pc.end_distance > 2.9 * d);
+  check_proven_escape_in_last_step(plan);
+}
+
+TEST_CASE("regression: a release that frees the object's turning before a pair opens was not refuted",
+          "[certify][complete][regression]") {
+  // The same four moves, the fourth three times as long. Past where the proof stops (s = 0.418)
+  // the hole first reaches every orientation (caged, turning freely, at s = 0.476), then a pair
+  // parts at the object's own orientation (s = 0.709): the escape proposals, from the proof's
+  // stop onwards, found no opening (undecided). They are now also tried just past where the
+  // kernel's walk of every reachable part sees the cage break.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-release-turns-free-then-opens.json");
+  REQUIRE(plan.steps.size() == 4);
+  check_proven_escape_in_last_step(plan);
 }
 
 TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the paper's exact immobilization",

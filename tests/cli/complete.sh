@@ -103,18 +103,21 @@ s=plan[\"scene\"]; s[\"discs\"][plan[\"steps\"][0][\"disc\"]]=w[\"disc_position\
 json.dump(s, open(sys.argv[3], \"w\")); json.dump(w[\"path\"], open(sys.argv[4], \"w\"))" \
     "$tmp/past-report.json" "$tmp/past.json" "$tmp/past-scene.json" "$tmp/past-path.json" &&
     $py "$here/check_path.py" "$tmp/past-scene.json" "$tmp/past-path.json" --from-second'
-# A plan the certificates cannot decide (the first four moves of a certified nonagon plan, the
-# fourth, a release, made three times as long: the kernel's walk sees the cage break, but neither
-# an escape nor a squeeze is proven): `undecided`, exit 4, never `refuted`. The moves before it are
-# certified. (A limit of the certificates: should they decide it one day, take another such plan.)
-# A batch with it and a refuted plan: the worst, 1.
-und="$here/../certify/cases/nonagon-complete-plan-release-undecided.json"
-"$ics" certify "$und" --json > "$tmp/und.json"; st=$?
+# A plan the certificates cannot decide: the unit triangle's disc 0 moved 1e-20 past the exact
+# MaxICS (where the two criteria agree; the certificates resolve about 1e-9): `undecided`, exit 4,
+# never `refuted` (no escape is proven) nor `certified`. A batch with it and a refuted plan: the
+# worst, 1.
+"$ics" maxics "$data/paper-triangle.json" --disc 0 --dir 0,-1 --exact --digits 40 --json > "$tmp/mx.json"
+$py -c "import json,sys; from decimal import Decimal as D, getcontext; getcontext().prec = 60
+hi = D(json.load(open(sys.argv[1]))[\"interval\"][1]); s = json.load(open(sys.argv[2]))
+json.dump({\"format\": \"ics-plan/1\", \"criterion\": \"complete\", \"scene\": s,
+           \"steps\": [{\"disc\": 0, \"to\": [\"1/2\", str(-(hi + D(\"1e-20\")))]}]}, open(sys.argv[3], \"w\"))" \
+    "$tmp/mx.json" "$data/paper-triangle.json" "$tmp/und-plan.json"
+"$ics" certify "$tmp/und-plan.json" --json > "$tmp/und.json"; st=$?
 ok '[ $st -eq 4 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1])); s=r[\"steps\"]
-assert r[\"verdict\"]==\"undecided\" and r[\"first_failure\"]==3 and r[\"start\"]==\"certified\", r[\"verdict\"]
-assert [x[\"verdict\"] for x in s]==[\"certified\"] * 3 + [\"undecided\"]
-assert s[3][\"witness\"][\"kind\"]==\"unproven\"" "$tmp/und.json"'
-"$ics" certify "$und" "$tmp/past.json" \
+assert r[\"verdict\"]==\"undecided\" and r[\"first_failure\"]==0 and r[\"start\"]==\"certified\", r[\"verdict\"]
+assert [x[\"verdict\"] for x in s]==[\"undecided\"] and s[0][\"witness\"][\"kind\"]==\"unproven\"" "$tmp/und.json"'
+"$ics" certify "$tmp/und-plan.json" "$tmp/past.json" \
     --criterion complete > "$tmp/und-batch.jsonl"; st=$?
 ok '[ $st -eq 1 ] && $py -c "import json,sys; r=[json.loads(l) for l in open(sys.argv[1])]
 assert [(x[\"verdict\"], x[\"exit_status\"]) for x in r]==[(\"undecided\", 4), (\"refuted\", 1)], r" "$tmp/und-batch.jsonl"'
