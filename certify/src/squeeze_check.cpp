@@ -14,35 +14,38 @@ std::optional<k::ReachableSet> set_of(const k::CompleteCage& c, double theta) {
   else r.intervals.push_back({c.lo, c.hi});
   return r;
 }
+
+/// The kernel's walk of disc k's move from `reach`, as far as the move goes (the set at its end
+/// recorded); none when the disc does not move. `length`: the move's.
+std::optional<k::CompleteMaxIcs> walk_move(const k::Scene& before, const k::Scene& after, int disc,
+                                           const k::ReachableSet& reach, double& length) {
+  const k::Vec2 dir = after.discs[disc] - before.discs[disc];
+  length = dir.norm();
+  if (!(length > 0)) return std::nullopt;
+  k::CompleteMotionOptions o;
+  o.max_travel = o.record_at = length / k::diameter(before.polygon);
+  return k::max_ics_complete(before, disc, dir, reach, o);
+}
 }  // namespace
 
 std::optional<k::ReachableSet> start_reach(const k::CompleteCage& start, double theta0) { return set_of(start, theta0); }
 
 std::optional<double> kernel_break(const k::Scene& before, const k::Scene& after, int disc,
                                    const std::optional<k::ReachableSet>& reach) {
-  if (!reach) return std::nullopt;
-  const k::Vec2 dir = after.discs[disc] - before.discs[disc];
-  const double length = dir.norm();
-  if (!(length > 0)) return std::nullopt;
-  k::CompleteMotionOptions o;
-  o.max_travel = length / k::diameter(before.polygon);
-  const k::CompleteMaxIcs r = k::max_ics_complete(before, disc, dir, *reach, o);
-  if (r.status != k::MaxIcsStatus::Ok || r.event.kind == k::CompleteMotionEvent::Kind::Limit) return std::nullopt;
-  return r.max_ics / length;
+  double length = 0;
+  const std::optional<k::CompleteMaxIcs> r = reach ? walk_move(before, after, disc, *reach, length) : std::nullopt;
+  if (!r || r->status != k::MaxIcsStatus::Ok || r->event.kind == k::CompleteMotionEvent::Kind::Limit)
+    return std::nullopt;
+  return r->max_ics / length;
 }
 
 SqueezeCheck check_reachable_parts(const k::Scene& before, const k::Scene& after, int disc, double witness,
                                    std::optional<k::ReachableSet>& reach) {
   SqueezeCheck out;
-  if (!reach) return out;
-  const k::Vec2 dir = after.discs[disc] - before.discs[disc];
-  const double length = dir.norm();
-  if (!(length > 0)) return out;  // the disc does not move: the parts do not change
-  const double d = k::diameter(before.polygon);
-  k::CompleteMotionOptions o;
-  o.max_travel = length / d;
-  o.record_at = length / d;
-  const k::CompleteMaxIcs r = k::max_ics_complete(before, disc, dir, *reach, o);
+  double length = 0;
+  const std::optional<k::CompleteMaxIcs> walked = reach ? walk_move(before, after, disc, *reach, length) : std::nullopt;
+  if (!walked) return out;  // no set, or the disc does not move: the parts do not change
+  const k::CompleteMaxIcs& r = *walked;
   if (r.status == k::MaxIcsStatus::Ok && r.event.kind == k::CompleteMotionEvent::Kind::Limit) {
     reach = r.reach;
     return out;
