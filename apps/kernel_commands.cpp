@@ -201,20 +201,25 @@ int run_exact_maxics(const std::string& path, int disc, const std::string& dir_t
 }
 
 /// The complete criterion's MaxICS bracketed rigorously (a certified plan below, a proven escape above).
-int run_exact_complete_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json) {
+int run_exact_complete_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json,
+                              int digits) {
   const io::SceneSpec spec = io::load_scene(path);
   const auto [dx, dy] = exact_direction(dir_text);
-  const certify::ExactMaxIcs r = certify::exact_complete_max_ics(spec, disc, dx, dy);
+  const certify::ExactMaxIcs r = certify::exact_complete_max_ics(spec, disc, dx, dy, digits);
   const bool squeeze = r.event == "squeeze";
+  const bool width = std::isfinite(r.width);
+  char wbuf[120] = "";
+  if (width) std::snprintf(wbuf, sizeof wbuf, ", their distance reaching the object's width plus 2r (%.17g)", r.width);
   const std::string words = squeeze ? "the hole shrinks to nothing: the object is squeezed"
                                     : "the object passes between discs " + std::to_string(r.i) + " and " +
-                                          std::to_string(r.j);
+                                          std::to_string(r.j) + wbuf;
   if (as_json) {
     json j{{"max_ics", r.value},   {"interval", {r.lo, r.hi}},  {"criterion", "complete"},
            {"disc", disc},         {"arithmetic", "exact"},     {"decided_by", certify::to_string(r.decided_by)},
            {"fp_max_ics", r.value_double}};
     j["event"] = {{"kind", r.event}, {"description", words}};
     if (!squeeze) j["event"]["pair"] = {r.i, r.j};
+    if (width) j["event"]["width"] = r.width;
     print_json(j);
   } else {
     std::printf("MaxICS = %s (complete criterion, rigorous bracket [%s, %s]: a certified move to the lower end, a "
@@ -416,7 +421,7 @@ void add_kernel_commands(CLI::App& app, std::function<int()>& action) {
     action = [o] {
       if (o->criterion == "complete") {
         if (o->exact && o->exact_only) throw UsageError("--exact-only: the paper's criterion only");
-        if (o->exact) return run_exact_complete_maxics(o->scene, o->disc, o->dir, o->json);
+        if (o->exact) return run_exact_complete_maxics(o->scene, o->disc, o->dir, o->json, o->digits);
         return run_complete_maxics(o->scene, o->disc, o->dir, o->json, o->tol);
       }
       return o->exact ? run_exact_maxics(o->scene, o->disc, o->dir, o->json, o->digits, o->exact_only)

@@ -96,7 +96,7 @@ Mpfi dnum<Mpfi>(double d) {
 /// The exact unit vector of an orientation, enclosed.
 template <class NT>
 V2<NT> unit(const Orientation& o) {
-  const NT t = dnum<NT>(o.t), one = dnum<NT>(1.0), d = one + t * t;
+  const NT t = o.t2 == 0.0 ? dnum<NT>(o.t) : dnum<NT>(o.t) + dnum<NT>(o.t2), one = dnum<NT>(1.0), d = one + t * t;
   NT c = (one - t * t) / d, s = dnum<NT>(2.0) * t / d;
   switch (o.quarter) {
     case 1: return {-s, c};
@@ -315,6 +315,57 @@ bool Checker<NT>::pair_apart(int i, int j, const Orientation& e, const Motion& m
   return pos(nn[0] * x[0] + nn[1] * x[1] - support(diff_, nn) - two_r_ * root(nn[0] * nn[0] + nn[1] * nn[1]));
 }
 
+template <class NT>
+bool Checker<NT>::pair_meets(int i, int j, const Box& box, const Motion& m) const {
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  const MotionNT<NT> mn(m);
+  for (double s : s_values(box, i == m.k || j == m.k)) {
+    const V2<NT> w = vsub(mn.at(i, s), mn.at(j, s));
+    for (const V2<NT>& e : es)
+      if (!in_offset(diff_, two_r_, r_zero_, unrotate(e, w))) return false;
+  }
+  return true;
+}
+
+template <class NT>
+bool Checker<NT>::in_edge_cone(int i, int j, const Box& box, const Motion& m, int edge) const {
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  const size_t n = diff_.size();
+  const V2<NT>& a = diff_[edge];
+  const V2<NT>& b = diff_[(edge + 1) % n];
+  V2<NT> c1 = a, c2 = b;
+  if (!r_zero_) {
+    const V2<NT> nn{b[1] - a[1], a[0] - b[0]};  // outward (counter-clockwise polygon)
+    const NT len = root(nn[0] * nn[0] + nn[1] * nn[1]);
+    const V2<NT> off{two_r_ * nn[0] / len, two_r_ * nn[1] / len};
+    c1 = {a[0] + off[0], a[1] + off[1]};
+    c2 = {b[0] + off[0], b[1] + off[1]};
+  }
+  const MotionNT<NT> mn(m);
+  for (double s : s_values(box, i == m.k || j == m.k)) {
+    const V2<NT> w = vsub(mn.at(i, s), mn.at(j, s));
+    for (const V2<NT>& e : es) {
+      // R(-theta) w over the box lies in the hull of these points; the cone is convex.
+      const V2<NT> x = unrotate(e, w);
+      if (!pos(cross(c1, x)) || !pos(cross(x, c2))) return false;
+    }
+  }
+  return true;
+}
+
+template <class NT>
+bool Checker<NT>::pair_apart_edge(int i, int j, const Orientation& e, const Motion& m, double s, int edge) const {
+  const MotionNT<NT> mn(m);
+  const V2<NT> x = unrotate(unit<NT>(e), vsub(mn.at(i, s), mn.at(j, s)));
+  const size_t n = diff_.size();
+  const V2<NT>& a = diff_[edge];
+  const V2<NT>& b = diff_[(edge + 1) % n];
+  const V2<NT> nn{b[1] - a[1], a[0] - b[0]};
+  return pos(nn[0] * x[0] + nn[1] * x[1] - support(diff_, nn) - two_r_ * root(nn[0] * nn[0] + nn[1] * nn[1]));
+}
+
 template class Checker<Iv>;
 template class Checker<Mpfi>;
 
@@ -330,6 +381,57 @@ bool at_rising_precision(F f) {
   return ok;
 }
 }  // namespace
+
+int width_sign(const Body& body, const QPoint& x, int edge) {
+  const size_t n = body.difference.size();
+  const QPoint& a = body.difference[edge];
+  const QPoint& b = body.difference[(edge + 1) % n];
+  const QPoint nn{b[1] - a[1], a[0] - b[0]};
+  const Q N = nn[0] * a[0] + nn[1] * a[1], M = nn[0] * nn[0] + nn[1] * nn[1];  // h_e = N / sqrt(M) > 0
+  const Q x2 = x[0] * x[0] + x[1] * x[1];
+  auto sgn = [](const Q& v) { return v > Q(0) ? 1 : v < Q(0) ? -1 : 0; };
+  if (body.r == Q(0)) return sgn(N * N - x2 * M);  // h_e^2 - |x|^2, times M
+  // |x| <= h + 2r  <=>  L = |x|^2 - h^2 - 4r^2 <= 4 r h  (both sides of the first are positive).
+  const Q r = body.r, L = x2 - N * N / M - Q(4) * r * r;
+  if (L < Q(0)) return 1;
+  return sgn(Q(16) * r * r * N * N / M - L * L);
+}
+
+int width_sign(const Body& body, const Motion& m, int i, int j, int edge, double s) {
+  const Q sq(s);  // the double exactly
+  return width_sign(body, qsub(m.at(i, sq), m.at(j, sq)), edge);
+}
+
+double normal_orientation(const Body& body, const std::array<double, 2>& x, int edge) {
+  const size_t n = body.difference.size();
+  const QPoint& a = body.difference[edge];
+  const QPoint& b = body.difference[(edge + 1) % n];
+  const double nx = (b[1] - a[1]).doubleValue(), ny = (a[0] - b[0]).doubleValue();
+  return std::remainder(std::atan2(x[1], x[0]) - std::atan2(ny, nx), 2 * M_PI);
+}
+
+Orientation normal_orientation_fine(const Body& body, const Motion& m, int i, int j, int edge, double s) {
+  const Q sq(s);
+  const QPoint x = qsub(m.at(i, sq), m.at(j, sq));
+  const size_t n = body.difference.size();
+  const QPoint& a = body.difference[edge];
+  const QPoint& b = body.difference[(edge + 1) % n];
+  const QPoint nn{b[1] - a[1], a[0] - b[0]};
+  // (cos, sin) of the turn from n to x, times |n| |x|: exact rationals.
+  Q C = nn[0] * x[0] + nn[1] * x[1], S = qcross(nn, x);
+  Orientation o = orientation(std::atan2(S.doubleValue(), C.doubleValue()));
+  for (int k = 0; k < o.quarter; ++k) {  // R(-quarter pi / 2)
+    const Q c2 = S, s2 = -C;
+    C = c2, S = s2;
+  }
+  Mpfi::precision() = 256;
+  const Mpfi L = Mpfi::sqrt(Mpfi(C * C + S * S));
+  const Mpfi t = Mpfi(S) / (L + Mpfi(C));  // tan of half the rest
+  o.t = t.mid();
+  o.t2 = (t - Mpfi(o.t)).mid();
+  Mpfi::precision() = 64;
+  return o;
+}
 
 bool start_enclosed(const Body& body, const std::array<QPoint, 3>& q, const exact::Pose3& pose,
                     const std::array<DPoint, 3>& wd) {

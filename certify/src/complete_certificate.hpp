@@ -19,6 +19,7 @@ using exact::QPoint;
 /// intervals). `theta` is the angle it was made from (for people, never for a decision).
 struct Orientation {
   double t = 0.0;
+  double t2 = 0.0;  ///< a correction: the tangent is t + t2 exactly (orientations finer than a double)
   int quarter = 0;
   double theta = 0.0;
 };
@@ -86,6 +87,17 @@ class Checker {
   bool no_triple(const Box& box, const Motion& m, const std::array<DPoint, 3>& normals) const;
   /// Pair (i, j) apart at one orientation and s: n . x - h_{P-P}(n) > 2r |n| for x = R(-theta)(Q_i - Q_j).
   bool pair_apart(int i, int j, const Orientation& e, const Motion& m, double s, const DPoint& n) const;
+  /// pairs_meet for the one pair (i, j).
+  bool pair_meets(int i, int j, const Box& box, const Motion& m) const;
+  /// Every direction R(-theta)(Q_i - Q_j) of the box lies strictly inside the cone from the origin
+  /// through the ends of edge e of P - P shifted out by 2r along its unit normal (the cone of e's
+  /// offset: there the boundary of (P - P) (+) B(2r) is at least h_e + 2r from the origin). With
+  /// width_sign >= 0 at the box's ends in s (|Q_i - Q_j|^2 is convex in s), the pair meets on the
+  /// box however small its margin: a pair about to part across the width of P (section 8).
+  bool in_edge_cone(int i, int j, const Box& box, const Motion& m, int edge) const;
+  /// pair_apart with n the exact outward normal of edge e of P - P (a double n loses, to first
+  /// order in its rounding, more than a pair 1e-20 apart has).
+  bool pair_apart_edge(int i, int j, const Orientation& e, const Motion& m, double s, int edge) const;
 
  private:
   std::vector<std::array<NT, 2>> poly_, diff_;
@@ -93,6 +105,18 @@ class Checker {
   bool r_zero_ = true;
   const Body* body_;
 };
+
+/// The width of P across edge e of P - P against the distance of two disc centres, exactly: the
+/// sign of (h_e + 2r) - |x| for x = Q_i - Q_j (h_e = n . v_e / |n|, n the edge's outward normal):
+/// +1 nearer, 0 exactly at it (the C-obstacles touch when x turns onto the normal), -1 farther.
+int width_sign(const Body& body, const QPoint& x, int edge);
+int width_sign(const Body& body, const Motion& m, int i, int j, int edge, double s);
+/// The orientation turning edge e's outward normal onto x (floating point, in [-pi, pi)).
+double normal_orientation(const Body& body, const std::array<double, 2>& x, int edge);
+/// The same for x = Q_i - Q_j at s, as an Orientation within about 1e-32 of it (its half-angle
+/// tangent to two doubles, t + t2, from MPFI): where a pair is apart by less than a double
+/// resolves, the orientation must be finer than one (a loss quadratic in its error).
+Orientation normal_orientation_fine(const Body& body, const Motion& m, int i, int j, int edge, double s);
 
 /// The start: the object at its pose (cos and sin of the pose angle in MPFI at rising
 /// precision) has its vertex mean strictly inside the triangle of the points w[k] of the pairs'

@@ -122,7 +122,10 @@ class Prover {
   Prover(const io::SceneSpec& scene, const Body& body, const LocalFrame& lf, const exact::Pose3& local_pose,
          const std::array<QPoint, 3>& q, bool mpfi_only = false, long box_budget = 400000)
       : box_budget_(box_budget), body_(body), lf_(lf), base_(lf.kernel_scene(scene, body, local_pose, q)),
-        world_(io::to_kernel(scene)), iv_(body_), mpfi_only_(mpfi_only) {}
+        world_(io::to_kernel(scene)), iv_(body_), mpfi_only_(mpfi_only) {
+    for (const QPoint& v : body_.difference) diff_d_.push_back({v[0].doubleValue(), v[1].doubleValue()});
+    r_d_ = body_.r.doubleValue();
+  }
 
   const Body& body() const { return body_; }
   const LocalFrame& frame() const { return lf_; }
@@ -361,20 +364,72 @@ class Prover {
       if (!f(p[i], p[i + 1])) return false;
     return true;
   }
-  /// (M) every pair meets on [a, b] x [s0, s1].
-  bool pairs_on(const Motion& m, double a, double b, double s0, double s1, int depth = 0) {
+  /// The edge of P - P whose offset's cone holds the direction x (floating point: a proposal for
+  /// Checker::in_edge_cone), or -1.
+  int edge_towards(const std::array<double, 2>& x) const {
+    const size_t n = diff_d_.size();
+    for (size_t e = 0; e < n; ++e) {
+      const auto& a = diff_d_[e];
+      const auto& b = diff_d_[(e + 1) % n];
+      double nx = b[1] - a[1], ny = a[0] - b[0];
+      const double len = std::hypot(nx, ny);
+      nx *= 2 * r_d_ / len, ny *= 2 * r_d_ / len;
+      const double c1x = a[0] + nx, c1y = a[1] + ny, c2x = b[0] + nx, c2y = b[1] + ny;
+      if (c1x * x[1] - c1y * x[0] > 0 && x[0] * c2y - x[1] * c2x >= 0) return static_cast<int>(e);
+    }
+    return -1;
+  }
+
+  /// (M) for the pairs one at a time, the box check or else the width of P across the edge of
+  /// P - P the pair's direction points to (exact in the distance: a pair about to part at the
+  /// edge's normal is proven however small its margin). *touch: the width is attained exactly at
+  /// an end of the box in s and the orientation where the pair then touches lies in the arc
+  /// (within 1e-9: the neighbouring arc is the slab's too, and a slab's ends are deep in jams,
+  /// where no pair touches): zero margin.
+  bool pairs_by_width(const Motion& m, const Box& bx, double a, double b, bool leaf, bool* touch) {
+    bool touched = false;
+    for (const auto& pr : kPairs) {
+      const int i = pr[0], j = pr[1];
+      if (prove([&](const auto& c) { return c.pair_meets(i, j, bx, m); }, leaf)) continue;
+      const bool moves = m.k == i || m.k == j;
+      const double sm = 0.5 * (bx.s0 + bx.s1), tm = 0.5 * (a + b);
+      const auto qi = m.approx(i, sm), qj = m.approx(j, sm);
+      const k::Vec2 x = k::rotate(-tm, k::Vec2(qi[0] - qj[0], qi[1] - qj[1]));
+      const int e = edge_towards({x.x(), x.y()});
+      if (e < 0) return false;
+      for (double s : moves && bx.s1 > bx.s0 ? std::vector<double>{bx.s0, bx.s1} : std::vector<double>{bx.s0}) {
+        const int w = width_sign(body_, m, i, j, e, s);
+        if (w < 0) return false;
+        if (w == 0) {
+          const auto pi = m.approx(i, s), pj = m.approx(j, s);
+          const double th = normal_orientation(body_, {pi[0] - pj[0], pi[1] - pj[1]}, e);
+          const double t = a + std::remainder(th - a, 2 * M_PI);  // th as an angle near a
+          const double t2 = t < a - 1e-9 ? t + 2 * M_PI : t;
+          if (t2 <= b + 1e-9) touched = true;
+        }
+      }
+      if (!prove([&](const auto& c) { return c.in_edge_cone(i, j, bx, m, e); }, leaf)) return false;
+      high_precision = true;  // width_sign is exact rational arithmetic
+    }
+    if (touched && touch) *touch = true;
+    return true;
+  }
+
+  /// (M) every pair meets on [a, b] x [s0, s1]. *touch as for pairs_by_width.
+  bool pairs_on(const Motion& m, double a, double b, double s0, double s1, bool* touch = nullptr, int depth = 0) {
     const Box bx = box(a, b, s0, s1);
     const bool leaf = depth >= 24;
     if (prove([&](const auto& c) { return c.pairs_meet(bx, m); }, leaf)) return true;
+    if (pairs_by_width(m, bx, a, b, leaf, touch)) return true;
     if (leaf) return false;
     const bool split_s = m.k >= 0 && s1 > s0 && (a == b || depth % 2 == 1);
     if (split_s) {
       const double sm = 0.5 * (s0 + s1);
-      return pairs_on(m, a, b, s0, sm, depth + 1) && pairs_on(m, a, b, sm, s1, depth + 1);
+      return pairs_on(m, a, b, s0, sm, touch, depth + 1) && pairs_on(m, a, b, sm, s1, touch, depth + 1);
     }
     if (a == b) return false;
     const double mid = 0.5 * (a + b);
-    return pairs_on(m, a, mid, s0, s1, depth + 1) && pairs_on(m, mid, b, s0, s1, depth + 1);
+    return pairs_on(m, a, mid, s0, s1, touch, depth + 1) && pairs_on(m, mid, b, s0, s1, touch, depth + 1);
   }
   /// The hole exists on [a, b] x [s0, s1]: the pairs meet and no point is common to all three.
   bool hole_on(const Motion& m, double a, double b, double s0, double s1, int depth = 0) {
@@ -428,9 +483,10 @@ class Prover {
   /// (J) and (M) for the slab on [s0, s1].
   /// With every pair meeting at every orientation, a hole never touches the outside (both are
   /// open in the free space): no jams are needed.
-  bool piece(const Motion& m, const Slab& sl, double s0, double s1) {
+  /// *touch: a pair touches somewhere (zero margin; pairs_by_width).
+  bool piece(const Motion& m, const Slab& sl, double s0, double s1, bool* touch = nullptr) {
     return (sl.whole || (jam_on(m, sl.a, s0, s1) && jam_on(m, sl.b, s0, s1))) &&
-           over_arc(sl.a, sl.b, [&](double a, double b) { return pairs_on(m, a, b, s0, s1); });
+           over_arc(sl.a, sl.b, [&](double a, double b) { return pairs_on(m, a, b, s0, s1, touch); });
   }
 
  private:
@@ -466,6 +522,8 @@ class Prover {
   k::Scene base_, world_;
   Checker<Iv> iv_;
   bool mpfi_only_ = false;
+  std::vector<std::array<double, 2>> diff_d_;  ///< P - P in doubles (proposals)
+  double r_d_ = 0;
 };
 
 /// s for people: %g (std::to_string prints 1e-9 as 0.000000).
@@ -491,10 +549,13 @@ Witness unproven(const std::string& why, double s) {
 /// `witness`: an orientation where the object's hole is (carried from step to step). Below
 /// `s_free` the component's non-emptiness is not proven (an immobilizing start: the hole is the
 /// object's pose itself at s = 0, where no strict certificate exists).
-bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double* s_fail, double s_free = 0) {
+/// *critical: a pair touches at some instant (a zero margin; Prover::pairs_by_width).
+bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double* s_fail, double s_free = 0,
+                bool* critical = nullptr) {
   pr.new_budget();
   double s = 0, len = 1;
   bool fresh = false;
+  std::vector<double> touches;  // the ends of the proven pieces where a pair touches
   // The ends of the pieces proven with the current slab since it was adopted, and the witness
   // there: where a change of slab may be tried when it fails where the proof stopped.
   struct Proven {
@@ -503,7 +564,10 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
   std::vector<Proven> since{{0.0, witness}};
   while (s < 1) {
     const double s1 = std::min(1.0, s + len);
-    if (pr.piece(m, slab, s, s1) && (s1 <= s_free || pr.hole_persists(m, slab, witness, std::max(s, s_free), s1))) {
+    bool touch = false;
+    if (pr.piece(m, slab, s, s1, &touch) &&
+        (s1 <= s_free || pr.hole_persists(m, slab, witness, std::max(s, s_free), s1))) {
+      if (touch) touches.push_back(s1);
       s = s1;
       len = std::min(1.0, 2 * len);
       fresh = false;
@@ -568,6 +632,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       if (chosen) {
         const auto& [g, at] = *chosen;
         len = std::max(len, s - at.s);
+        touches.erase(std::remove_if(touches.begin(), touches.end(), [&](double e) { return e > at.s; }), touches.end());
         s = at.s;
         witness = at.witness;
         slab = g;
@@ -581,6 +646,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       return false;
     }
   }
+  if (critical) *critical = !touches.empty();
   return true;
 }
 
@@ -588,14 +654,14 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
 /// pose, touching all three discs), where no strict certificate exists; when the step cannot be
 /// proven from s = 0, the hole is proven non-empty from s = 1e-9 (then 1e-6) on, and `note` says so.
 bool prove_first_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double theta0, double* s_fail,
-                      std::string* note) {
+                      std::string* note, bool* critical = nullptr) {
   const Slab start = slab;
-  if (prove_step(pr, m, slab, witness, s_fail)) return true;
+  if (prove_step(pr, m, slab, witness, s_fail, 0, critical)) return true;
   if (*s_fail > 0) return false;
   for (double s_free : {1e-9, 1e-6}) {
     slab = start;
     witness = theta0;
-    if (prove_step(pr, m, slab, witness, s_fail, s_free)) {
+    if (prove_step(pr, m, slab, witness, s_fail, s_free, critical)) {
       *note = std::string("an immobilizing start: the object's hole is proven non-empty from s = ") +
               (s_free < 1e-8 ? "1e-9" : "1e-6") + " of the first caged step on";
       return true;
@@ -645,6 +711,44 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
   if (s_break && *s_break >= s_fail)
     for (double frac : {1e-3, 1e-2, 5e-2, 0.2}) candidates.push_back(*s_break + frac * (1 - *s_break));
   for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) candidates.push_back(s_fail + frac * (1 - s_fail));
+  // The escape proven at s* through pair (i, j) apart at th: the hole at theta_ref is the
+  // object's up to s* and no point is common to all three from there to th.
+  auto escape = [&](double s_star, double th, int i, int j, double amount,
+                    const std::string& how) -> std::optional<Witness> {
+    const double sigma = th >= theta_ref ? 1 : -1;
+    const double from = theta_ref + sigma * kRefEps;
+    const double a = std::min(from, th), b = std::max(from, th);
+    if (!pr.over_arc(a, b, [&](double x0, double x1) { return pr.no_triple_on(m, x0, x1, s_star); })) return std::nullopt;
+    Witness wt;
+    wt.kind = "escape";
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "no cage could be proven past s = %.9g; the escape is proven at s = %.9g", s_fail, s_star);
+    wt.note = buf + how;
+    wt.s = s_star;
+    wt.theta = th;
+    wt.i = i, wt.j = j;
+    wt.amount = amount;
+    if (m.k >= 0) {
+      const k::Scene world = pr.world_scene_at(m, s_star);
+      wt.disc_x = world.discs[m.k].x(), wt.disc_y = world.discs[m.k].y();
+    }
+    if (with_path) {
+      // In the user's coordinates: the kernel's tolerances there allow for their rounding.
+      k::Scene esc = pr.world_scene_at(m, s_star);
+      if (pose) {
+        esc.object_pose = *pose;
+      } else {
+        const k::CompleteSlices sl(pr.scene_at(m, s_star));
+        k::OffsetFit fit;
+        sl.jam_margin(theta_ref, &fit);
+        esc.object_pose = pr.frame().world_pose(sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref), pr.body());
+      }
+      const k::EscapePath path = k::escape_path(esc);
+      if (path.status == k::EscapeStatus::Found)
+        for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
+    }
+    return wt;
+  };
   for (const double candidate : candidates) {
     const double s_star = std::min(1.0, candidate + 1e-12);
     const k::Scene sc = pr.scene_at(m, s_star);
@@ -666,39 +770,44 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
       if (!pr.prove([&](const auto& ch) { return ch.pair_apart(end.i, end.j, e, m, s_star, n); }, true)) continue;
       const std::optional<std::string> how = hole_until(s_star);
       if (!how) return std::nullopt;
-      const double from = theta_ref + sigma * kRefEps;
-      const double a = std::min(from, th), b = std::max(from, th);
-      if (!pr.over_arc(a, b, [&](double x0, double x1) { return pr.no_triple_on(m, x0, x1, s_star); })) continue;
-      Witness wt;
-      wt.kind = "escape";
-      char buf[200];
-      std::snprintf(buf, sizeof buf, "no cage could be proven past s = %.9g; the escape is proven at s = %.9g", s_fail, s_star);
-      wt.note = buf + *how;
-      wt.s = s_star;
-      wt.theta = th;
-      wt.i = end.i, wt.j = end.j;
-      wt.amount = -sl.pair_margin(end.i, end.j, th);
-      if (m.k >= 0) {
-        const k::Scene world = pr.world_scene_at(m, s_star);
-        wt.disc_x = world.discs[m.k].x(), wt.disc_y = world.discs[m.k].y();
-      }
-      if (with_path) {
-        // In the user's coordinates: the kernel's tolerances there allow for their rounding.
-        k::Scene esc = pr.world_scene_at(m, s_star);
-        if (pose) {
-          esc.object_pose = *pose;
-        } else {
-          k::OffsetFit fit;
-          sl.jam_margin(theta_ref, &fit);
-          esc.object_pose = pr.frame().world_pose(sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref), pr.body());
-        }
-        const k::EscapePath path = k::escape_path(esc);
-        if (path.status == k::EscapeStatus::Found)
-          for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
-      }
-      return wt;
+      if (std::optional<Witness> wt = escape(s_star, th, end.i, end.j, -sl.pair_margin(end.i, end.j, th), *how)) return wt;
     }
   }
+  // A pair farther apart than the width of P across an edge of P - P (plus 2r), decided exactly,
+  // is apart at the orientation turning the edge's normal onto it: a step ending just past such
+  // an event, by less than floating point sees (1e-20, say), is refuted there.
+  if (m.k >= 0)
+    for (const double candidate : {1.0, s_fail + 1e-3 * (1 - s_fail), s_fail + 1e-7 * (1 - s_fail)}) {
+      const double s_star = std::min(1.0, candidate);
+      struct Option {
+        double dist, th;
+        int i, j, edge;
+      };
+      std::vector<Option> options;
+      for (const auto& pr_ij : kPairs) {
+        const int i = pr_ij[0], j = pr_ij[1];
+        if (m.k != i && m.k != j) continue;
+        const auto qi = m.approx(i, s_star), qj = m.approx(j, s_star);
+        for (size_t e = 0; e < pr.body().difference.size(); ++e) {
+          if (width_sign(pr.body(), m, i, j, static_cast<int>(e), s_star) >= 0) continue;
+          const double th0 = normal_orientation(pr.body(), {qi[0] - qj[0], qi[1] - qj[1]}, static_cast<int>(e));
+          const double th = theta_ref + std::remainder(th0 - theta_ref, 2 * M_PI);
+          options.push_back({std::abs(th - theta_ref), th, i, j, static_cast<int>(e)});
+        }
+      }
+      std::sort(options.begin(), options.end(), [](const Option& x, const Option& y) { return x.dist < y.dist; });
+      for (const Option& o : options) {
+        const Orientation e = normal_orientation_fine(pr.body(), m, o.i, o.j, o.edge, s_star);
+        if (!pr.prove([&](const auto& ch) { return ch.pair_apart_edge(o.i, o.j, e, m, s_star, o.edge); }, true)) continue;
+        const std::optional<std::string> how = hole_until(s_star);
+        if (!how) break;
+        const k::CompleteSlices sl(pr.scene_at(m, s_star));
+        if (std::optional<Witness> wt = escape(s_star, o.th, o.i, o.j, std::max(0.0, -sl.pair_margin(o.i, o.j, o.th)), *how)) {
+          wt->note += "; the pair is apart across the width of the object (decided exactly)";
+          return wt;
+        }
+      }
+    }
   return std::nullopt;
 }
 
@@ -868,9 +977,10 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
       double s_fail = 0;
       const double mid = slab->mid;
       std::string note;
+      bool touches = false;
       const bool ok = done.empty() && immobilizing_start
-                          ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note)
-                          : prove_step(pr, m, *slab, witness, &s_fail);
+                          ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note, &touches)
+                          : prove_step(pr, m, *slab, witness, &s_fail, 0, &touches);
       if (!note.empty()) rep.note += (rep.note.empty() ? "" : "; ") + note;
       const SqueezeCheck squeeze =
           ok ? check_reachable_parts(pr.scene_at(m, 0), pr.scene_at(m, 1), m.k, witness, reach) : SqueezeCheck{};
@@ -890,7 +1000,8 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
         sr.verdict = Verdict::Undecided;
         sr.witness = w;
       } else if (ok) {
-        sr.verdict = Verdict::Certified;
+        // A pair that touches (exactly) inside the slab: caged with zero margin.
+        sr.verdict = touches ? Verdict::Critical : Verdict::Certified;
         done.push_back(m);
         mids.push_back(mid);
       } else {
@@ -941,7 +1052,7 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
     }
     sr.decided_by = pr.high_precision || options.exact_only ? DecidedBy::Exact : DecidedBy::Filter;
     sr.cells = static_cast<int>(pr.boxes - boxes0);
-    if (sr.verdict == Verdict::Certified) (pr.high_precision || options.exact_only ? rep.exact_steps : rep.filtered_steps)++;
+    if (caged(sr.verdict)) (pr.high_precision || options.exact_only ? rep.exact_steps : rep.filtered_steps)++;
     if (const k::CompleteCage c = k::hole_interval(pr.scene_at(m, 1), slab ? slab->mid : theta0); c.caged())
       sr.min_margin = c.margin;
     q[st.disc] = m.to;
@@ -976,7 +1087,8 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
     rep = again;
 }
 
-ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy) {
+ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy,
+                             int max_digits) {
   if (disc < 0 || disc > 2) throw io::InputError("--disc", "disc index " + std::to_string(disc) + " out of range 0..2");
   const exact::Frame f = exact::make_frame(scene, false);
   const exact::Pose3 world_pose = exact::pose_of(scene.object_pose);
@@ -999,11 +1111,13 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
   Prover pr(scene, body, lf, pose, q);
   const double t_guess = fp.max_ics / norm;  // travel in units of |(dx, dy)|
   const bool immobilizing = fp.start.caged() && fp.start.hi - fp.start.lo < 1e-6;
-  for (double delta : {1e-9, 1e-7, 1e-5, 1e-3}) {
+  // The bracket [t_lo, t_hi] of travel (units of |(dx, dy)|) proven: a certified move to t_lo, an
+  // escape or squeeze proven at s* t_hi. Width: the pair's distance reaches the object's width
+  // across an edge of P - P plus 2r at a root of a quadratic, isolated exactly.
+  auto attempt = [&](const Q& t_lo, const Q& t_hi, const std::optional<double>& width) -> std::optional<ExactMaxIcs> {
     Motion lo, hi;
     lo.q = hi.q = q;
     lo.k = hi.k = disc;
-    const Q t_lo(t_guess * (1 - delta)), t_hi(t_guess * (1 + delta));
     lo.to = {q[disc][0] + t_lo * vx, q[disc][1] + t_lo * vy};
     hi.to = {q[disc][0] + t_hi * vx, q[disc][1] + t_hi * vy};
     std::optional<Slab> slab = prove_start(pr, q, pose, theta0);
@@ -1014,33 +1128,86 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     auto first_step = [&](const Motion& mm, Slab& sl, double& w) {
       return immobilizing ? prove_first_step(pr, mm, sl, w, theta0, &s_fail, &note) : prove_step(pr, mm, sl, w, &s_fail);
     };
-    if (!first_step(lo, *slab, w_lo)) continue;
-    if (first_step(hi, s_hi, w_hi)) continue;
+    if (!first_step(lo, *slab, w_lo)) return std::nullopt;
+    if (first_step(hi, s_hi, w_hi)) return std::nullopt;
     // An opening (or a merge with one): a proven escape; a hole that shrinks to nothing: a
     // proven squeeze of the part the proof followed (from an immobilizing start only past the
     // small s where its chain begins: not tried).
-    const std::optional<Witness> w =
+    std::optional<Witness> w =
         squeeze ? (immobilizing ? std::nullopt : refute_squeeze(pr, hi, s_hi, s_fail, w_hi))
                 : refute(pr, hi, theta0, s_fail, nullptr, false, [&](double s_star) {
                     return start_hole(pr, hi, pose, theta0, s_star) ? std::optional<std::string>("") : std::nullopt;
                   });
-    if (!w) continue;
+    // From where the proof stopped, at its witness (as the plan walk does; the hole there is the
+    // object's, followed piece by piece), for an opening the hole at the start's orientation
+    // does not reach (a merge with an interval that opens, say).
+    if (!w && !squeeze && !immobilizing)
+      w = refute(pr, hi, w_hi, s_fail, nullptr, false, [&](double s_star) -> std::optional<std::string> {
+        if (!pr.hole_on(hi, w_hi - kRefEps, w_hi + kRefEps, s_fail, s_star)) return std::nullopt;
+        return std::string();
+      });
+    if (!w) return std::nullopt;
     ExactMaxIcs r;
     // The bracket in length: t_lo |v| from below, s* t_hi |v| from above (MPFI, outward).
-    Mpfi::precision() = 128;
+    Mpfi::precision() = 256;
     const Mpfi len = Mpfi::sqrt(Mpfi(vx * vx + vy * vy));
-    const double lo_d = (Mpfi(t_lo) * len).lower(), hi_d = (Mpfi(Q(w->s) * t_hi) * len).upper();
+    const Q lo_q = (Mpfi(t_lo) * len).lower_q(), hi_q = (Mpfi(Q(w->s) * t_hi) * len).upper_q();
     Mpfi::precision() = 64;
-    r.lo = exact::decimal_down(rational_of_double(lo_d), 17);
-    r.hi = exact::decimal_up(rational_of_double(hi_d), 17);
-    const int digits = std::max(1, static_cast<int>(std::floor(-std::log10((hi_d - lo_d) / hi_d))));
-    r.value = exact::rounded_decimal(rational_of_double(0.5 * (lo_d + hi_d)), digits);
+    const double rel = ((hi_q - lo_q) / hi_q).doubleValue();
+    // The digits the bracket supports (at most the ones asked for), and the bounds to two more.
+    int digits = std::min(max_digits, std::max(1, static_cast<int>(std::floor(-std::log10(rel)))));
+    // The value within the bracket (0.10 for [0.1038, 0.1040] was not): one more digit until it is.
+    for (; digits < max_digits + 2; ++digits) {
+      const Q v = exact::rational(exact::rounded_decimal((lo_q + hi_q) / Q(2), digits));
+      if (lo_q <= v && v <= hi_q) break;
+    }
+    r.lo = exact::decimal_down(lo_q, digits + 2);
+    r.hi = exact::decimal_up(hi_q, digits + 2);
+    r.value = exact::rounded_decimal((lo_q + hi_q) / Q(2), digits);
     r.value_double = fp.max_ics;
     r.event = squeeze ? "squeeze" : "opening";
     r.i = w->i, r.j = w->j;
+    if (width) r.width = *width;
     r.decided_by = pr.high_precision ? DecidedBy::Exact : DecidedBy::Filter;
     return r;
+  };
+  if (!squeeze) {
+    // The pair's width events (section 8): |q_k + t v - q_o| = h_e + 2r, a sign change of the
+    // exact width_sign isolated by bisection on rationals, near the floating-point value.
+    const int i = fp.event.i, j = fp.event.j;
+    if (i == disc || j == disc) {
+      const int o = i == disc ? j : i;
+      auto w_at = [&](const Q& t) { return QPoint{q[disc][0] + t * vx - q[o][0], q[disc][1] + t * vy - q[o][1]}; };
+      const Q a0(t_guess * (1 - 1e-6)), b0(t_guess * (1 + 1e-6));
+      for (int e = 0; e < static_cast<int>(body.difference.size()); ++e) {
+        if (!(width_sign(body, w_at(a0), e) > 0 && width_sign(body, w_at(b0), e) < 0)) continue;
+        Q a = a0, b = b0;
+        for (int it = 0; it < 160 && ((b - a) / b).doubleValue() > 1e-40; ++it) {
+          const Q mid = (a + b) / Q(2);
+          const int sg = width_sign(body, w_at(mid), e);
+          if (sg == 0) a = b = mid;
+          else (sg > 0 ? a : b) = mid;
+        }
+        if (a == b) {  // the root itself (a rational): step off it
+          const Q eps = a * exact::rational("1e-" + std::to_string(max_digits + 4));
+          a -= eps, b += eps;
+        }
+        // Strictly on either side of the root (a decimal each, a few digits beyond the asked).
+        Q t_lo = exact::rational(exact::decimal_down(a, max_digits + 4));
+        Q t_hi = exact::rational(exact::decimal_up(b, max_digits + 4));
+        if (width_sign(body, w_at(t_lo), e) <= 0) t_lo = a - (b - a);
+        if (width_sign(body, w_at(t_hi), e) >= 0) t_hi = b + (b - a);
+        const size_t n = body.difference.size();
+        const QPoint& va = body.difference[e];
+        const QPoint& vb = body.difference[(e + 1) % n];
+        const double nx = (vb[1] - va[1]).doubleValue(), ny = (va[0] - vb[0]).doubleValue();
+        const double h = (nx * va[0].doubleValue() + ny * va[1].doubleValue()) / std::hypot(nx, ny);
+        if (const auto r = attempt(t_lo, t_hi, h + 2 * body.r.doubleValue())) return *r;
+      }
+    }
   }
+  for (double delta : {1e-9, 1e-7, 1e-5, 1e-3})
+    if (const auto r = attempt(Q(t_guess * (1 - delta)), Q(t_guess * (1 + delta)), std::nullopt)) return *r;
   throw io::InputError("--dir", "the complete MaxICS could not be bracketed (no certificate found near the floating-point value " +
                                     std::to_string(fp.max_ics) + ")");
 }
@@ -1048,7 +1215,8 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
 }  // namespace ics::certify::complete
 
 namespace ics::certify {
-ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy) {
-  return complete::complete_max_ics(scene, k, dx, dy);
+ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy,
+                                   int digits) {
+  return complete::complete_max_ics(scene, k, dx, dy, digits);
 }
 }  // namespace ics::certify

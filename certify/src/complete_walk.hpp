@@ -16,6 +16,7 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
 /// up to `lo` (a certified one-step plan), escaping at a travel below `hi` (a proven escape); the
 /// event is the opening pair. Throws io::InputError when the start is not caged or no bracket
 /// is found.
-ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy);
+ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy,
+                             int max_digits);
 
 }  // namespace ics::certify::complete

@@ -46,8 +46,24 @@ class Mpfi {
   double lower() const { mpfr_t x; mpfr_init2(x, 64); mpfi_get_left(x, v_->v); double d = mpfr_get_d(x, MPFR_RNDD); mpfr_clear(x); return d; }
   double upper() const { mpfr_t x; mpfr_init2(x, 64); mpfi_get_right(x, v_->v); double d = mpfr_get_d(x, MPFR_RNDU); mpfr_clear(x); return d; }
   double mid() const { return 0.5 * (lower() + upper()); }
+  /// The ends as exact rationals (an MPFR number at the interval's precision is a binary rational).
+  Q lower_q() const { return end_q(true); }
+  Q upper_q() const { return end_q(false); }
 
  private:
+  Q end_q(bool left) const {
+    mpfr_t x;
+    mpfr_init2(x, mpfi_get_prec(v_->v));
+    if (left) mpfi_get_left(x, v_->v);
+    else mpfi_get_right(x, v_->v);
+    mpq_t q;
+    mpq_init(q);
+    mpfr_get_q(q, x);
+    Q r(q);
+    mpq_clear(q);
+    mpfr_clear(x);
+    return r;
+  }
   struct Holder {
     mpfi_t v;
     Holder() { mpfi_init2(v, precision()); }

@@ -44,8 +44,8 @@ ok '[ $st -eq 0 ] && $py -c "
 import json,sys; from fractions import Fraction as F
 c=json.loads(sys.argv[1]); e=json.loads(sys.argv[2])
 assert c[\"criterion\"]==\"complete\" and c[\"event\"][\"kind\"]==\"opening\"
-lo,hi=map(F,c[\"interval\"]); v=F(e[\"max_ics\"])
-assert lo<=v<=hi and (hi-lo)/hi<1e-6, (lo,v,hi)" "$out" "$ex"'
+lo,hi=map(F,c[\"interval\"]); elo,ehi=map(F,e[\"interval\"])
+assert max(lo,elo)<=min(hi,ehi) and (hi-lo)/hi<1e-6, (lo,hi,elo,ehi)" "$out" "$ex"'
 "$ics" maxics "$data/pentagon-loose.json" --disc 0 --dir 1,-2 --criterion complete --exact > /dev/null 2> "$tmp/err.txt"; st=$?
 ok '[ $st -eq 2 ] && grep -q "rational disc centres" "$tmp/err.txt" && [ $(wc -l < "$tmp/err.txt") -eq 1 ]'
 # A grasp with r = 0 at pose angle 0 has rational centres: the same bracket far from the origin
@@ -60,8 +60,8 @@ ex=$("$ics" maxics "$tmp/far-grasp.json" --disc 1 --dir 0,1 --exact --json)
 ok '[ $st -eq 0 ] && $py -c "
 import json,sys; from fractions import Fraction as F
 c=json.loads(sys.argv[1]); e=json.loads(sys.argv[2])
-lo,hi=map(F,c[\"interval\"]); v=F(e[\"max_ics\"])
-assert lo<=v<=hi and (hi-lo)/hi<1e-6, (lo,v,hi)" "$out" "$ex"'
+lo,hi=map(F,c[\"interval\"]); elo,ehi=map(F,e[\"interval\"])
+assert max(lo,elo)<=min(hi,ehi) and (hi-lo)/hi<1e-6, (lo,hi,elo,ehi)" "$out" "$ex"'
 
 # A move closing exactly onto immobilization: the paper's certifier says critical (exit 3), and
 # so does the complete criterion (decided by it; the box certificates cannot prove a point hole).
@@ -103,24 +103,46 @@ s=plan[\"scene\"]; s[\"discs\"][plan[\"steps\"][0][\"disc\"]]=w[\"disc_position\
 json.dump(s, open(sys.argv[3], \"w\")); json.dump(w[\"path\"], open(sys.argv[4], \"w\"))" \
     "$tmp/past-report.json" "$tmp/past.json" "$tmp/past-scene.json" "$tmp/past-path.json" &&
     $py "$here/check_path.py" "$tmp/past-scene.json" "$tmp/past-path.json" --from-second'
-# A plan the certificates cannot decide: the unit triangle's disc 0 moved 1e-20 past the exact
-# MaxICS (where the two criteria agree; the certificates resolve about 1e-9): `undecided`, exit 4,
-# never `refuted` (no escape is proven) nor `certified`. A batch with it and a refuted plan: the
-# worst, 1.
+# 1e-20 past the unit triangle's exact MaxICS (where the two criteria agree: a pair parts across
+# the triangle's width): the escape is proven exactly (exit 1, decided exactly); 1e-20 short of it
+# certified.
 "$ics" maxics "$data/paper-triangle.json" --disc 0 --dir 0,-1 --exact --digits 40 --json > "$tmp/mx.json"
-$py -c "import json,sys; from decimal import Decimal as D, getcontext; getcontext().prec = 60
+for off in 1e-20 -1e-20; do
+  $py -c "import json,sys; from decimal import Decimal as D, getcontext; getcontext().prec = 60
 hi = D(json.load(open(sys.argv[1]))[\"interval\"][1]); s = json.load(open(sys.argv[2]))
 json.dump({\"format\": \"ics-plan/1\", \"criterion\": \"complete\", \"scene\": s,
-           \"steps\": [{\"disc\": 0, \"to\": [\"1/2\", str(-(hi + D(\"1e-20\")))]}]}, open(sys.argv[3], \"w\"))" \
-    "$tmp/mx.json" "$data/paper-triangle.json" "$tmp/und-plan.json"
-"$ics" certify "$tmp/und-plan.json" --json > "$tmp/und.json"; st=$?
+           \"steps\": [{\"disc\": 0, \"to\": [\"1/2\", str(-(hi + D(sys.argv[4])))]}]}, open(sys.argv[3], \"w\"))" \
+      "$tmp/mx.json" "$data/paper-triangle.json" "$tmp/w$off.json" "$off"
+done
+"$ics" certify "$tmp/w1e-20.json" --json > "$tmp/w-past.json"; st=$?
+ok '[ $st -eq 1 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1])); s=r[\"steps\"][0]
+assert r[\"verdict\"]==\"refuted\" and s[\"witness\"][\"kind\"]==\"escape\" and s[\"decided_by\"]==\"exact\", s
+assert s[\"witness\"][\"pair\"]==[0, 1] or sorted(s[\"witness\"][\"pair\"])==[0, 2], s" "$tmp/w-past.json"'
+"$ics" certify "$tmp/w-1e-20.json" > /dev/null; st=$?
+ok '[ $st -eq 0 ]'
+# A plan the certificates cannot decide: a closing move of a loose pentagon ending just past where
+# its hole vanishes (a squeeze too shallow to prove there): `undecided`, exit 4, never `refuted`
+# (nothing is proven) nor `certified`. A batch with it and a refuted plan: the worst, 1.
+"$ics" certify "$here/cases/plan-complete-undecided-squeeze.json" --json > "$tmp/und.json"; st=$?
 ok '[ $st -eq 4 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1])); s=r[\"steps\"]
 assert r[\"verdict\"]==\"undecided\" and r[\"first_failure\"]==0 and r[\"start\"]==\"certified\", r[\"verdict\"]
 assert [x[\"verdict\"] for x in s]==[\"undecided\"] and s[0][\"witness\"][\"kind\"]==\"unproven\"" "$tmp/und.json"'
-"$ics" certify "$tmp/und-plan.json" "$tmp/past.json" \
+"$ics" certify "$here/cases/plan-complete-undecided-squeeze.json" "$tmp/past.json" \
     --criterion complete > "$tmp/und-batch.jsonl"; st=$?
 ok '[ $st -eq 1 ] && $py -c "import json,sys; r=[json.loads(l) for l in open(sys.argv[1])]
 assert [(x[\"verdict\"], x[\"exit_status\"]) for x in r]==[(\"undecided\", 4), (\"refuted\", 1)], r" "$tmp/und-batch.jsonl"'
+# A move ending exactly where a pair touches across the object's width (|q0 - q1| = 11/5 = 2 + 2r
+# exactly, the width across edge 0 being 2): critical (exit 3), decided exactly.
+"$ics" certify "$here/../certify/cases/pentagon-complete-plan-pair-touches-across-width.json" --json > "$tmp/touch.json"; st=$?
+ok '[ $st -eq 3 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1]))
+assert r[\"verdict\"]==\"critical\" and r[\"steps\"][0][\"decided_by\"]==\"exact\", r" "$tmp/touch.json"'
+# maxics --exact of a width event: 30 digits (a root of a quadratic isolated exactly).
+$py -c "import json,sys; json.dump(json.load(open(sys.argv[1]))[\"scene\"], open(sys.argv[2], \"w\"))" \
+    "$here/../certify/cases/pentagon-complete-plan-pair-touches-across-width.json" "$tmp/wscene.json"
+"$ics" maxics "$tmp/wscene.json" --disc 0 --dir 1,-2 --criterion complete --exact --json > "$tmp/wmx.json"; st=$?
+ok '[ $st -eq 0 ] && $py -c "import json,sys; from fractions import Fraction as F
+r=json.load(open(sys.argv[1])); lo,hi=map(F,r[\"interval\"])
+assert r[\"event\"][\"pair\"]==[0, 1] and abs(r[\"event\"][\"width\"]-2.2)<1e-12 and (hi-lo)/hi < F(1, 10**28), r" "$tmp/wmx.json"'
 # Options the complete criterion does not take: exit 2.
 # --exact-only: every box in MPFI (no Interval_nt filter first): the same verdict.
 "$ics" certify "$tmp/r10.json" --criterion complete --exact-only --json > "$tmp/r10-mpfi.json"; st=$?

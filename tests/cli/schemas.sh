@@ -30,18 +30,17 @@ cat > "$tmp/past.json" <<'JSON'
  "steps": [{"disc": 0, "to": ["1/2", "-0.5"]}]}
 JSON
 "$ics" certify "$tmp/past.json" --json --criterion complete > "$tmp/report-complete-escape.json" || true
-# A plan the complete criterion's certificates cannot decide (verdict "undecided").
-# A plan the complete criterion's certificates cannot decide (verdict "undecided"): the unit
-# triangle's disc 0 1e-20 past its exact MaxICS (0.39614349569663061343561730421272242353893...).
-cat > "$tmp/past-1e-20.json" <<'JSON'
-{"format": "ics-plan/1", "criterion": "complete", "scene": {"polygon": [[0, 0], [1, 0], ["1/2", "0.8660254037844386"]],
- "disc_radius": 0, "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
- "discs": [["1/2", 0], ["3/4", "0.4330127018922193"], ["1/4", "0.4330127018922193"]]},
- "steps": [{"disc": 0, "to": ["1/2", "-0.3961434956966306134456173042127224235389303"]}]}
-JSON
-"$ics" certify "$tmp/past-1e-20.json" --json > "$tmp/report-complete-undecided.json" || true
+# A plan the complete criterion's certificates cannot decide (verdict "undecided"): a closing
+# move of the loose pentagon that ends within 1e-5 past where its hole vanishes (a squeeze the
+# certificates cannot prove that close).
+"$ics" certify "$root/tests/cli/cases/plan-complete-undecided-squeeze.json" --json > "$tmp/report-complete-undecided.json" || true
 $py -c "import json,sys; assert json.load(open(sys.argv[1]))['verdict'] == 'undecided'" "$tmp/report-complete-undecided.json" ||
-  { echo "FAIL: the plan 1e-20 past the exact MaxICS is not undecided"; exit 1; }
+  { echo "FAIL: the closing move just past the squeeze is not undecided"; exit 1; }
+# A pair that touches exactly across the object's width at the end of the move (critical).
+"$ics" certify "$root/tests/certify/cases/pentagon-complete-plan-pair-touches-across-width.json" --json \
+    > "$tmp/report-complete-critical.json" || true
+$py -c "import json,sys; assert json.load(open(sys.argv[1]))['verdict'] == 'critical'" "$tmp/report-complete-critical.json" ||
+  { echo "FAIL: the move onto the width is not critical"; exit 1; }
 # A squeeze (witness "squeeze").
 "$ics" certify "$root/tests/certify/cases/pentagon-complete-plan-closing-move-past-immobilization.json" --json \
     > "$tmp/report-complete-squeeze.json" || true

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -148,6 +149,9 @@ struct ExactMaxIcs {
   int i = -1, j = -1, end = -1;
   int edge = -1, vertex = -1;  ///< edge of disc i and the vertex at its end `end`
   double value_double = 0.0;
+  /// The complete criterion's width event: the object's width (plus 2r) the pair's distance
+  /// reaches (NaN otherwise).
+  double width = std::numeric_limits<double>::quiet_NaN();
   /// Filter: the interval filter isolated the event and MPFI refined it (every sign an interval
   /// excluding zero); Exact: Sturm sequences over exact numbers (whenever the filter cannot).
   DecidedBy decided_by = DecidedBy::Exact;
@@ -158,10 +162,14 @@ ExactMaxIcs exact_max_ics(const io::SceneSpec& scene, int k, const io::Number& d
 
 /// The complete criterion's MaxICS of disc k along (dx, dy), bracketed rigorously: a certified
 /// one-step plan of travel `lo` and a proven escape (or squeeze) below travel `hi` (box
-/// certificates, see certify_plan); `value` has the digits the bracket supports (about 9),
-/// `event` is "opening" with the pair, or "squeeze" where the object's hole shrinks to nothing
-/// (i, j = -1). Throws io::InputError when the start is not complete-caged or no bracket is found.
-ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy);
+/// certificates, see certify_plan); `value` has the digits the bracket supports, at most
+/// `digits`: where the pair parts across the object's width (its distance reaching the width of
+/// P across an edge of P - P plus 2r, `width` set), the event is a root of a quadratic isolated
+/// exactly and the bracket is that narrow; elsewhere about 9 digits. `event` is "opening" with the
+/// pair, or "squeeze" where the object's hole shrinks to nothing (i, j = -1). Throws
+/// io::InputError when the start is not complete-caged or no bracket is found.
+ExactMaxIcs exact_complete_max_ics(const io::SceneSpec& scene, int k, const io::Number& dx, const io::Number& dy,
+                                   int digits = 30);
 
 /// One exactly decided degeneracy of an input: what it is, where, and what it means.
 struct Degeneracy {
