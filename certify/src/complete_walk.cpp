@@ -1155,15 +1155,14 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     Mpfi::precision() = 64;
     const double rel = ((hi_q - lo_q) / hi_q).doubleValue();
     // The digits the bracket supports (at most the ones asked for), and the bounds to two more.
-    int digits = std::min(max_digits, std::max(1, static_cast<int>(std::floor(-std::log10(rel)))));
-    // The value within the bracket (0.10 for [0.1038, 0.1040] was not): one more digit until it is.
-    for (; digits < max_digits + 2; ++digits) {
-      const Q v = exact::rational(exact::rounded_decimal((lo_q + hi_q) / Q(2), digits));
-      if (lo_q <= v && v <= hi_q) break;
-    }
+    // The most digits (at most those asked for) to which every number of the bracket rounds
+    // alike: the exact value correctly rounded ([0.1038, 0.1040] gave 0.10 from the bracket's
+    // width alone; 0.104 is as sure).
+    int digits = std::min(max_digits, std::max(1, static_cast<int>(std::floor(-std::log10(rel)))) + 2);
+    while (digits > 1 && exact::rounded_decimal(lo_q, digits) != exact::rounded_decimal(hi_q, digits)) --digits;
     r.lo = exact::decimal_down(lo_q, digits + 2);
     r.hi = exact::decimal_up(hi_q, digits + 2);
-    r.value = exact::rounded_decimal((lo_q + hi_q) / Q(2), digits);
+    r.value = exact::rounded_decimal(lo_q, digits);
     r.value_double = fp.max_ics;
     r.event = squeeze ? "squeeze" : "opening";
     r.i = w->i, r.j = w->j;

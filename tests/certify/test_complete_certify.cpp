@@ -1,6 +1,9 @@
 // The complete criterion's certifier: against the exact ICS MaxICS where the two criteria agree,
 // against the floating-point complete MaxICS on random grasps, escape paths by sampling, plans.
 #include <catch2/catch.hpp>
+#include <gmpxx.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -245,11 +248,11 @@ TEST_CASE("complete certifier: one step 1e-20 below and above the exact MaxICS w
     } else {
       REQUIRE(rep.steps[0].witness);
       INFO("witness " << rep.steps[0].witness->kind << ": " << rep.steps[0].witness->note);
-      // Past by 1e-20 the cage is broken, but the escape is below what the certificates resolve
-      // (orientations and travel are proposed in doubles): undecided (never certified), or
-      // refuted where an escape is proven.
-      if (rep.steps[0].witness->kind == "escape") CHECK(rep.verdict == Verdict::Refuted);
-      else CHECK((rep.steps[0].witness->kind == "unproven" && rep.verdict == Verdict::Undecided));
+      // Past by 1e-20 the pair parts across the triangle's width: the escape is proven exactly
+      // (the pair apart at the orientation turning the width's normal onto it, to ~1e-32).
+      CHECK(rep.verdict == Verdict::Refuted);
+      CHECK(rep.steps[0].witness->kind == "escape");
+      CHECK(rep.steps[0].decided_by == certify::DecidedBy::Exact);
     }
   }
 }
@@ -795,4 +798,228 @@ TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the pap
   CHECK(lo <= exact);
   CHECK(exact <= hi);
   CHECK((hi - lo) / hi < 2e-3);
+}
+
+namespace {
+/// An exact rational from a scene's text ("a/b", "-1.25", "3e-4"), in GMP: arithmetic of the
+/// tests' own, not the certifier's.
+mpq_class gmp_rational(const std::string& text) {
+  if (text.find('/') != std::string::npos) {
+    mpq_class q(text);
+    q.canonicalize();
+    return q;
+  }
+  std::string mant = text;
+  long exp10 = 0;
+  if (const size_t e = text.find_first_of("eE"); e != std::string::npos) {
+    mant = text.substr(0, e);
+    exp10 = std::stol(text.substr(e + 1));
+  }
+  const bool neg = !mant.empty() && mant[0] == '-';
+  if (neg || (!mant.empty() && mant[0] == '+')) mant = mant.substr(1);
+  if (const size_t dot = mant.find('.'); dot != std::string::npos) {
+    exp10 -= static_cast<long>(mant.size() - dot - 1);
+    mant.erase(dot, 1);
+  }
+  mpz_class num(mant, 10), pow;  // base 10: a leading 0 is not octal
+  mpz_ui_pow_ui(pow.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
+  mpq_class q = exp10 < 0 ? mpq_class(num, pow) : mpq_class(num * pow);
+  q.canonicalize();
+  return neg ? mpq_class(-q) : q;
+}
+/// The sign of a + b sqrt(c), c > 0 (exact).
+int sign_with_root(const mpq_class& a, const mpq_class& b, const mpq_class& c) {
+  const int sa = sgn(a), sb = sgn(b);
+  if (sa >= 0 && sb >= 0) return sa + sb > 0 ? 1 : 0;
+  if (sa <= 0 && sb <= 0) return sa + sb < 0 ? -1 : 0;
+  const mpq_class d = a * a - b * b * c;  // a and b sqrt(c) of opposite signs: the larger wins
+  return sa > 0 ? sgn(d) : -sgn(d);
+}
+io::PlanSpec with_target(io::PlanSpec p, const std::array<std::string, 2>& to) {
+  p.steps[0].to = {io::Number{to[0], std::stod(to[0])}, io::Number{to[1], std::stod(to[1])}};
+  return p;
+}
+}  // namespace
+
+TEST_CASE("complete certifier: a move onto the object's width is critical, 1e-20 short certified, 1e-20 past refuted",
+          "[certify][complete][exact][regression]") {
+  // The loose pentagon (r = 1/10, rational discs); disc 0 moves to T with |T - q1| = 11/5 exactly:
+  // 2 + 2r, 2 being the width of the pentagon across its edge 0. The pair 0-1 then touches at the
+  // orientation turning that edge's normal onto q0 - q1, inside the object's hole: zero margin.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-pair-touches-across-width.json");
+  const auto& discs = *plan.scene.discs;
+  const io::Point T = plan.steps[0].to;
+  {
+    // The premise, in GMP: the width across edge 0 (from (0, 0) to (2, 0)) is the largest y of a
+    // vertex, and the distance at the end is exactly that plus 2r.
+    mpq_class width = 0;
+    for (const auto& v : plan.scene.polygon) width = std::max(width, gmp_rational(v[1].text));
+    REQUIRE(gmp_rational(plan.scene.polygon[0][1].text) == 0);
+    REQUIRE(gmp_rational(plan.scene.polygon[1][1].text) == 0);
+    const mpq_class w = width + 2 * gmp_rational(plan.scene.disc_radius.text);
+    const mpq_class dx = gmp_rational(T[0].text) - gmp_rational(discs[1][0].text);
+    const mpq_class dy = gmp_rational(T[1].text) - gmp_rational(discs[1][1].text);
+    REQUIRE(w == mpq_class(11, 5));
+    REQUIRE(dx * dx + dy * dy == w * w);
+  }
+  // Floating point (the kernel, another implementation): caged just before the end, escapes
+  // through pair 0-1 just past it.
+  {
+    kernel::Scene s = io::to_kernel(plan.scene);
+    const Vec2 q0 = s.discs[0], end(T[0].value, T[1].value);
+    s.discs[0] = q0 + 0.999 * (end - q0);
+    CHECK(kernel::caged(s).caged());
+    s.discs[0] = q0 + 1.001 * (end - q0);
+    const kernel::CompleteCage c = kernel::caged(s);
+    CHECK(c.status == kernel::CompleteStatus::Escapes);
+  }
+  for (const bool exact_only : {false, true}) {
+    certify::CertifyOptions o;
+    o.exact_only = exact_only;
+    INFO("exact only " << exact_only);
+    const certify::Report at = certify::certify_plan(plan, o);
+    CHECK(at.verdict == Verdict::Critical);
+    CHECK(at.steps[0].decided_by == certify::DecidedBy::Exact);
+    const certify::Report shorter =
+        certify::certify_plan(with_target(plan, certify::point_at_distance(discs[1], T, "2.2", "1", "-1e-20", 60)), o);
+    CHECK(shorter.verdict == Verdict::Certified);
+    const certify::Report past =
+        certify::certify_plan(with_target(plan, certify::point_at_distance(discs[1], T, "2.2", "1", "1e-20", 60)), o);
+    REQUIRE(past.steps[0].witness);
+    CHECK(past.verdict == Verdict::Refuted);
+    CHECK(past.steps[0].witness->kind == "escape");
+    CHECK(past.steps[0].witness->i + past.steps[0].witness->j == 1);  // the pair 0-1
+  }
+}
+
+TEST_CASE("complete certifier: the same touching move shifted by 1e6 and scaled by 1000 and 1/1000 is critical",
+          "[certify][complete][exact]") {
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-pair-touches-across-width.json");
+  // x -> k x + shift, exactly (text of GMP rationals): the polygon and r scale, the angle stays.
+  auto map = [](const io::PlanSpec& p, const mpq_class& k, const mpq_class& shift) {
+    io::PlanSpec q = p;
+    auto num = [](const mpq_class& v) { return io::Number{v.get_str(), v.get_d()}; };
+    for (auto& v : q.scene.polygon)
+      for (auto& c : v) c = num(k * gmp_rational(c.text));
+    q.scene.disc_radius = num(k * gmp_rational(p.scene.disc_radius.text));
+    for (int a = 0; a < 2; ++a)
+      q.scene.object_pose[a] = num(k * gmp_rational(p.scene.object_pose[a].text) + shift);
+    for (auto& d : *q.scene.discs)
+      for (auto& c : d) c = num(k * gmp_rational(c.text) + shift);
+    for (auto& st : q.steps)
+      for (auto& c : st.to) c = num(k * gmp_rational(c.text) + shift);
+    return q;
+  };
+  for (const auto& [k, shift] : {std::pair<mpq_class, mpq_class>{1, 1000000}, {1000, 0}, {mpq_class(1, 1000), -3}}) {
+    INFO("scale " << k.get_str() << " shift " << shift.get_str());
+    CHECK(certify::certify_plan(map(plan, k, shift)).verdict == Verdict::Critical);
+  }
+}
+
+TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 digits; plans 1e-20 either side",
+          "[certify][complete][exact]") {
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-pair-touches-across-width.json");
+  const io::SceneSpec& spec = plan.scene;
+  const certify::ExactMaxIcs r = certify::exact_complete_max_ics(spec, 0, {"1", 1.0}, {"-2", -2.0}, 30);
+  INFO(r.lo << " " << r.value << " " << r.hi);
+  CHECK(r.event == "opening");
+  CHECK(r.i + r.j == 1);
+  REQUIRE(std::isfinite(r.width));
+  CHECK(r.width == Approx(2.2).epsilon(1e-15));
+  const mpq_class lo = gmp_rational(r.lo), hi = gmp_rational(r.hi), value = gmp_rational(r.value);
+  const mpq_class e28(1, mpz_class("10000000000000000000000000000"));  // 1e-28
+  CHECK(lo < hi);
+  CHECK(mpq_class((hi - lo) / hi) < e28);
+  CHECK(abs(value - lo) < e28 * value);  // 30 digits, correctly rounded
+  // The oracle: f(L) = |q0 + L (1, -2) / sqrt 5 - q1|^2 - (11/5)^2 = A + B sqrt 5 changes sign in
+  // [lo, hi] (GMP; A = |w|^2 + L^2 - W^2, B = 2 L w . (1, -2) / 5, w = q0 - q1).
+  const auto& d = *spec.discs;
+  const mpq_class wx = gmp_rational(d[0][0].text) - gmp_rational(d[1][0].text);
+  const mpq_class wy = gmp_rational(d[0][1].text) - gmp_rational(d[1][1].text);
+  auto f_sign = [&](const mpq_class& L) {
+    const mpq_class A = wx * wx + wy * wy + L * L - mpq_class(121, 25), B = 2 * L * (wx - 2 * wy) / 5;
+    return sign_with_root(A, B, 5);
+  };
+  CHECK(f_sign(lo) < 0);
+  CHECK(f_sign(hi) > 0);
+  // One step along (1, -2) to the MaxICS -+ 1e-20: certified and refuted.
+  const io::Point from = d[0];
+  const io::Point towards{io::Number{mpq_class(gmp_rational(from[0].text) + 1).get_str(), from[0].value + 1},
+                          io::Number{mpq_class(gmp_rational(from[1].text) - 2).get_str(), from[1].value - 2}};
+  for (const char* offset : {"-1e-20", "1e-20"}) {
+    INFO(offset);
+    const certify::Report rep =
+        certify::certify_plan(with_target(plan, certify::point_at_distance(from, towards, r.value, "1", offset, 60)));
+    CHECK(rep.verdict == (offset[0] == '-' ? Verdict::Certified : Verdict::Refuted));
+  }
+}
+
+TEST_CASE("complete certifier: on random grasps a pair parting across the width is bracketed to 25 digits, decided 1e-20 either side",
+          "[certify][complete][exact][property]") {
+  std::mt19937 rng(1219);
+  std::uniform_real_distribution<double> U(-1, 1);
+  auto text = [](double x) {
+    char b[40];
+    std::snprintf(b, sizeof b, "%.17g", x);
+    return io::Number{b, x};
+  };
+  int widths = 0, tried = 0;
+  for (int trial = 0; widths < 4 && trial < 60; ++trial) {
+    kernel::Scene s;
+    s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 8);
+    s.object_pose = {U(rng), U(rng), 0.0};
+    const double r = trial % 2 ? 0.0 : 0.03;
+    if (!oracle::random_immobilizing_grasp(rng, s, r)) continue;
+    const int k = static_cast<int>(rng() % 3);
+    const Vec2 dir = kernel::rotate(0.8 * U(rng), -kernel::inward_normal(s.polygon, s.contact_edges[k]));
+    const io::SceneSpec spec = io::from_kernel(s);
+    const kernel::Scene ks = io::to_kernel(spec);
+    const kernel::CompleteMaxIcs m = kernel::max_ics_complete(ks, k, dir.normalized());
+    if (m.status != kernel::MaxIcsStatus::Ok || m.event.kind != kernel::CompleteMotionEvent::Kind::Opening) continue;
+    ++tried;
+    INFO("trial " << trial << ", n = " << s.polygon.size() << ", r = " << r << ", disc " << k);
+    const io::Number dx = text(dir.x()), dy = text(dir.y());
+    const certify::ExactMaxIcs e = certify::exact_complete_max_ics(spec, k, dx, dy, 30);
+    if (!std::isfinite(e.width)) continue;  // another kind of event (a jam end turning into an opening)
+    ++widths;
+    INFO("bracket [" << e.lo << ", " << e.hi << "], width " << e.width);
+    // The oracle in floating point: the pair's distance at the value is the polygon's width
+    // across one of its edges plus 2r (the widths computed here from the vertices).
+    const double L = std::stod(e.value);
+    const int o = e.i == k ? e.j : e.i;
+    const Vec2 at = ks.discs[k] + L * dir.normalized();
+    const double dist = (at - ks.discs[o]).norm();
+    double nearest = INFINITY;
+    const size_t n = ks.polygon.size();
+    for (size_t a = 0; a < n; ++a) {
+      const Vec2 ea = ks.polygon[(a + 1) % n] - ks.polygon[a];
+      double w = 0;
+      for (const Vec2& v : ks.polygon) w = std::max(w, std::abs(ea.x() * (v - ks.polygon[a]).y() - ea.y() * (v - ks.polygon[a]).x()) / ea.norm());
+      nearest = std::min(nearest, std::abs(dist - (w + 2 * r)));
+    }
+    CHECK(nearest < 1e-12 * dist);
+    CHECK(std::abs(L - m.max_ics) < 1e-8 * kernel::diameter(ks.polygon));
+    const mpq_class lo = gmp_rational(e.lo), hi = gmp_rational(e.hi);
+    CHECK(mpq_class((hi - lo) / hi) < mpq_class(1, mpz_class("10000000000000000000000000")));  // 1e-25
+    const io::Point from = (*spec.discs)[k];
+    // Exactly from + (dx, dy): the direction the bracket is of (a double sum turned it by 1e-16,
+    // moving the event by more than 1e-20).
+    auto sum = [&](const io::Number& a, const io::Number& b) {
+      const mpq_class v = gmp_rational(a.text) + gmp_rational(b.text);
+      return io::Number{v.get_str(), v.get_d()};
+    };
+    const io::Point towards{sum(from[0], dx), sum(from[1], dy)};
+    for (const char* offset : {"-1e-20", "1e-20"}) {
+      INFO(offset);
+      io::PlanSpec p = oracle::one_step_plan(spec, k, dir, 0.5 * m.max_ics, "complete");
+      const certify::Report rep =
+          certify::certify_plan(with_target(p, certify::point_at_distance(from, towards, e.value, "1", offset, 60)));
+      CHECK(rep.verdict == (offset[0] == '-' ? Verdict::Certified : Verdict::Refuted));
+    }
+  }
+  CHECK(widths == 4);
+  CHECK(tried <= 12);  // most openings are width events
 }
