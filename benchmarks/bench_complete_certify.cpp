@@ -79,6 +79,20 @@ static void BM_ExactCompleteMaxIcsTriangle(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactCompleteMaxIcsTriangle)->Unit(benchmark::kMillisecond);
 
+/// The loose pentagon (r = 1/10, rational discs): disc 0 along (1, -2), a pair parting across the
+/// width (the root of a quadratic, 30 digits), and along (-1, 2), a closing move ending by a
+/// squeeze (box certificates only: a bracket about 1e-3 wide).
+static void BM_ExactCompleteMaxIcsPentagon(benchmark::State& state) {
+  static const io::PlanSpec p =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-pair-touches-across-width.json");
+  const bool width = state.range(0) != 0;
+  const io::Number dx{width ? "1" : "-1", width ? 1.0 : -1.0}, dy{width ? "-2" : "2", width ? -2.0 : 2.0};
+  std::string value;
+  for (auto _ : state) value = certify::exact_complete_max_ics(p.scene, 0, dx, dy, 30).value;
+  state.counters["digits"] = static_cast<double>(value.size() - 2);
+}
+BENCHMARK(BM_ExactCompleteMaxIcsPentagon)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
+
 namespace {
 /// A 68-move complete plan of a random heptagon (tests/certify/cases), as a plan file reads it.
 const io::PlanSpec& heptagon_plan() {
