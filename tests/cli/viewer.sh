@@ -50,6 +50,9 @@ ok '"$ics" view "$tmp/long.json" -o "$tmp/long.html" > /dev/null'
 long=$(python3 -c 'import json,sys; print(len(json.load(open(sys.argv[1]))["steps"]))' "$tmp/long.json")
 s=$(state "$(dom "$tmp/long.html#step=$long")")
 ok '[[ "$s" == *"data-step=\"$long\""* && "$s" == *"data-errors=\"0\""* ]]'
+# A complete-criterion plan: the label says which criterion decided (a move onto the width: critical).
+ok '"$ics" view "$data/../tests/certify/cases/pentagon-complete-plan-pair-touches-across-width.json" -o "$tmp/vc.html" > /dev/null &&
+    grep -q "\"verdict_source\":\"ics certify --criterion complete (boxes" "$tmp/vc.html" && grep -q "\"verdict\":\"critical\"" "$tmp/vc.html"'
 # Verdicts from a report, none, a report of another plan; outputs are never replaced unasked.
 "$ics" certify "$tmp/p.json" --json > "$tmp/r.json"
 ok '"$ics" view "$tmp/p.json" --report "$tmp/r.json" -o "$tmp/vr.html" > /dev/null'

@@ -225,7 +225,10 @@ build();
 
 VerdictInfo verdict_info(const certify::Report& report) {
   VerdictInfo v;
-  v.source = report.exact_only ? "ics certify --exact-only" : "ics certify (interval filter, then exact)";
+  const bool complete = report.criterion == kernel::Criterion::Complete;
+  // Which criterion decided, and how (the complete one proves on boxes: the filter, then MPFI).
+  v.source = std::string(complete ? "ics certify --criterion complete" : "ics certify") +
+             (report.exact_only ? " --exact-only" : complete ? " (boxes: interval filter, then MPFI)" : " (interval filter, then exact)");
   v.verdict = certify::to_string(report.verdict);
   v.start = certify::to_string(report.start);
   for (const auto& s : report.steps)
@@ -247,6 +250,7 @@ VerdictInfo verdict_info_from_json(const std::string& text, size_t plan_steps, c
                                          std::to_string(plan_steps) + ": a report of another plan");
   VerdictInfo v;
   v.source = "report " + source;
+  if (j.contains("criterion") && j["criterion"].is_string()) v.source += ", " + j["criterion"].get<std::string>() + " criterion";
   v.verdict = j["verdict"].get<std::string>();
   v.start = j.value("start", std::string());
   for (const auto& s : j["steps"]) {
