@@ -75,7 +75,9 @@ BENCHMARK(BM_ExactIcsMaxIcsTriangle)->Unit(benchmark::kMillisecond);
 
 static void BM_ExactCompleteMaxIcsTriangle(benchmark::State& state) {
   const io::SceneSpec s = io::from_kernel(oracle::midpoint_triangle(0.1));
-  for (auto _ : state) benchmark::DoNotOptimize(certify::exact_complete_max_ics(s, 1, {"0", 0.0}, {"1", 1.0}).value);
+  std::string value;
+  for (auto _ : state) value = certify::exact_complete_max_ics(s, 1, {"0", 0.0}, {"1", 1.0}).value;
+  state.counters["digits"] = static_cast<double>(value.size() - 2);
 }
 BENCHMARK(BM_ExactCompleteMaxIcsTriangle)->Unit(benchmark::kMillisecond);
 

@@ -254,19 +254,31 @@ bool Checker<NT>::jam(const Box& box, const Motion& m, const DPoint& tau) const 
   return true;
 }
 
+/// Pair (i, j) meets at the box's corners es (its centres mn).
+template <class NT>
+bool pair_meets_at(const std::vector<V2<NT>>& diff, const NT& two_r, bool r_zero, const std::vector<V2<NT>>& es,
+                   const MotionNT<NT>& mn, const Box& box, int i, int j) {
+  for (double s : s_values(box, i == mn.k || j == mn.k)) {
+    const V2<NT> w = vsub(mn.at(i, s), mn.at(j, s));
+    for (const V2<NT>& e : es)
+      if (!in_offset(diff, two_r, r_zero, unrotate(e, w))) return false;
+  }
+  return true;
+}
+
+/// n . x - h_{P-P}(n) > 2r |n|: the pair apart along n.
+template <class NT>
+bool apart_along(const std::vector<V2<NT>>& diff, const NT& two_r, const V2<NT>& x, const V2<NT>& n) {
+  return pos(n[0] * x[0] + n[1] * x[1] - support(diff, n) - two_r * root(n[0] * n[0] + n[1] * n[1]));
+}
+
 template <class NT>
 bool Checker<NT>::pairs_meet(const Box& box, const Motion& m) const {
   const std::vector<V2<NT>> es = arc_corners<NT>(box);
   if (es.empty()) return false;
   const MotionNT<NT> mn(m);
-  for (const auto& pr : kPairs) {
-    const int i = pr[0], j = pr[1];
-    for (double s : s_values(box, i == m.k || j == m.k)) {
-      const V2<NT> w = vsub(mn.at(i, s), mn.at(j, s));
-      for (const V2<NT>& e : es)
-        if (!in_offset(diff_, two_r_, r_zero_, unrotate(e, w))) return false;
-    }
-  }
+  for (const auto& pr : kPairs)
+    if (!pair_meets_at(diff_, two_r_, r_zero_, es, mn, box, pr[0], pr[1])) return false;
   return true;
 }
 
@@ -311,21 +323,13 @@ template <class NT>
 bool Checker<NT>::pair_apart(int i, int j, const Orientation& e, const Motion& m, double s, const DPoint& n) const {
   const MotionNT<NT> mn(m);
   const V2<NT> x = unrotate(unit<NT>(e), vsub(mn.at(i, s), mn.at(j, s)));
-  const V2<NT> nn{dnum<NT>(n[0]), dnum<NT>(n[1])};
-  return pos(nn[0] * x[0] + nn[1] * x[1] - support(diff_, nn) - two_r_ * root(nn[0] * nn[0] + nn[1] * nn[1]));
+  return apart_along<NT>(diff_, two_r_, x, {dnum<NT>(n[0]), dnum<NT>(n[1])});
 }
 
 template <class NT>
 bool Checker<NT>::pair_meets(int i, int j, const Box& box, const Motion& m) const {
   const std::vector<V2<NT>> es = arc_corners<NT>(box);
-  if (es.empty()) return false;
-  const MotionNT<NT> mn(m);
-  for (double s : s_values(box, i == m.k || j == m.k)) {
-    const V2<NT> w = vsub(mn.at(i, s), mn.at(j, s));
-    for (const V2<NT>& e : es)
-      if (!in_offset(diff_, two_r_, r_zero_, unrotate(e, w))) return false;
-  }
-  return true;
+  return !es.empty() && pair_meets_at(diff_, two_r_, r_zero_, es, MotionNT<NT>(m), box, i, j);
 }
 
 template <class NT>
@@ -362,8 +366,7 @@ bool Checker<NT>::pair_apart_edge(int i, int j, const Orientation& e, const Moti
   const size_t n = diff_.size();
   const V2<NT>& a = diff_[edge];
   const V2<NT>& b = diff_[(edge + 1) % n];
-  const V2<NT> nn{b[1] - a[1], a[0] - b[0]};
-  return pos(nn[0] * x[0] + nn[1] * x[1] - support(diff_, nn) - two_r_ * root(nn[0] * nn[0] + nn[1] * nn[1]));
+  return apart_along<NT>(diff_, two_r_, x, {b[1] - a[1], a[0] - b[0]});  // the edge's exact outward normal
 }
 
 template class Checker<Iv>;

@@ -38,6 +38,8 @@ using exact::rational_of_double;
 namespace k = ics::kernel;
 constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {2, 0}};
 
+/// Arcs (radians) from which (M) tries the width of P when the box check fails (pairs_by_width).
+constexpr double kWidthArc = 1.0 / 64;
 /// Arc pieces no longer than this (radians) before any subdivision: well below a half turn.
 constexpr double kArcPiece = 0.25;
 
@@ -420,7 +422,9 @@ class Prover {
     const Box bx = box(a, b, s0, s1);
     const bool leaf = depth >= 24;
     if (prove([&](const auto& c) { return c.pairs_meet(bx, m); }, leaf)) return true;
-    if (pairs_by_width(m, bx, a, b, leaf, touch)) return true;
+    // The width route once the arcs are short (kWidthArc): on long ones the box check fails for
+    // its relaxation, which a split mends as cheaply; trying it at every failing box cost 20%.
+    if ((b - a <= kWidthArc || leaf) && pairs_by_width(m, bx, a, b, leaf, touch)) return true;
     if (leaf) return false;
     const bool split_s = m.k >= 0 && s1 > s0 && (a == b || depth % 2 == 1);
     if (split_s) {

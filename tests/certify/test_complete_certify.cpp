@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -52,6 +53,33 @@ struct Frac {
   double value() const { return static_cast<double>(n) / static_cast<double>(d); }
 };
 io::Number number(const Frac& f) { return {f.text(), f.value()}; }
+
+/// A random immobilizing grasp (an n-gon, n = 3 + trial % 8; r = 0.03 on even trials, else 0) and
+/// a releasing direction (the contact normal turned by up to 0.8 rad) of a random disc; nothing
+/// when no grasp was drawn. `ks`: the scene as its decimals read back.
+struct RandomRelease {
+  io::SceneSpec spec;
+  kernel::Scene ks;
+  int k = 0;
+  Vec2 dir;
+  double r = 0;
+};
+std::optional<RandomRelease> random_release(std::mt19937& rng, int trial) {
+  std::uniform_real_distribution<double> U(-1, 1);
+  kernel::Scene s;
+  s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 8);
+  s.object_pose = {U(rng), U(rng), 0.0};
+  const double r = trial % 2 ? 0.0 : 0.03;
+  if (!oracle::random_immobilizing_grasp(rng, s, r)) return std::nullopt;
+  RandomRelease out;
+  out.k = static_cast<int>(rng() % 3);
+  const Vec2 normal = -kernel::inward_normal(s.polygon, s.contact_edges[out.k]);
+  out.dir = kernel::rotate(0.8 * U(rng), normal).normalized();
+  out.spec = io::from_kernel(s);
+  out.ks = io::to_kernel(out.spec);  // the decimals the plan carries
+  out.r = r;
+  return out;
+}
 
 /// The unit triangle with discs at the edge midpoints (r = 0), moved by the exact similarity
 /// x -> scale (R x) + shift with R = ((c, -s), (s, c)), c = 3/5, s = 4/5 when rotated.
@@ -122,23 +150,15 @@ TEST_CASE("complete bracket holds the exact ICS MaxICS where the criteria agree 
 TEST_CASE("complete certifier: one-step plans just inside and just past the complete MaxICS on random grasps",
           "[certify][complete][property]") {
   std::mt19937 rng(1407);
-  std::uniform_real_distribution<double> U(-1, 1);
   int tried = 0, paths = 0;
   for (int trial = 0; tried < 10 && trial < 200; ++trial) {
-    kernel::Scene s;
-    s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 8);
-    s.object_pose = {U(rng), U(rng), 0.0};
-    const double r = trial % 2 ? 0.0 : 0.03;
-    if (!oracle::random_immobilizing_grasp(rng, s, r)) continue;
-    const int k = static_cast<int>(rng() % 3);
-    const Vec2 out = -kernel::inward_normal(s.polygon, s.contact_edges[k]);
-    const Vec2 dir = kernel::rotate(0.8 * U(rng), out).normalized();
-    const io::SceneSpec spec = io::from_kernel(s);
-    const kernel::Scene ks = io::to_kernel(spec);  // the decimals the plan carries
+    const std::optional<RandomRelease> rr = random_release(rng, trial);
+    if (!rr) continue;
+    const auto& [spec, ks, k, dir, r] = *rr;
     const kernel::CompleteMaxIcs m = kernel::max_ics_complete(ks, k, dir);
     if (m.status != kernel::MaxIcsStatus::Ok || m.event.kind != kernel::CompleteMotionEvent::Kind::Opening) continue;
     ++tried;
-    INFO("trial " << trial << ", n = " << s.polygon.size() << ", r = " << r << ", disc " << k << ", complete MaxICS "
+    INFO("trial " << trial << ", n = " << ks.polygon.size() << ", r = " << r << ", disc " << k << ", complete MaxICS "
                   << m.max_ics);
     certify::CertifyOptions opt;
     opt.criterion = kernel::Criterion::Complete;
@@ -960,7 +980,6 @@ TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 
 TEST_CASE("complete certifier: on random grasps a pair parting across the width is bracketed to 25 digits, decided 1e-20 either side",
           "[certify][complete][exact][property]") {
   std::mt19937 rng(1219);
-  std::uniform_real_distribution<double> U(-1, 1);
   auto text = [](double x) {
     char b[40];
     std::snprintf(b, sizeof b, "%.17g", x);
@@ -968,19 +987,13 @@ TEST_CASE("complete certifier: on random grasps a pair parting across the width 
   };
   int widths = 0, tried = 0;
   for (int trial = 0; widths < 4 && trial < 60; ++trial) {
-    kernel::Scene s;
-    s.polygon = oracle::random_convex_polygon(rng, 3 + trial % 8);
-    s.object_pose = {U(rng), U(rng), 0.0};
-    const double r = trial % 2 ? 0.0 : 0.03;
-    if (!oracle::random_immobilizing_grasp(rng, s, r)) continue;
-    const int k = static_cast<int>(rng() % 3);
-    const Vec2 dir = kernel::rotate(0.8 * U(rng), -kernel::inward_normal(s.polygon, s.contact_edges[k]));
-    const io::SceneSpec spec = io::from_kernel(s);
-    const kernel::Scene ks = io::to_kernel(spec);
-    const kernel::CompleteMaxIcs m = kernel::max_ics_complete(ks, k, dir.normalized());
+    const std::optional<RandomRelease> rr = random_release(rng, trial);
+    if (!rr) continue;
+    const auto& [spec, ks, k, dir, r] = *rr;
+    const kernel::CompleteMaxIcs m = kernel::max_ics_complete(ks, k, dir);
     if (m.status != kernel::MaxIcsStatus::Ok || m.event.kind != kernel::CompleteMotionEvent::Kind::Opening) continue;
     ++tried;
-    INFO("trial " << trial << ", n = " << s.polygon.size() << ", r = " << r << ", disc " << k);
+    INFO("trial " << trial << ", n = " << ks.polygon.size() << ", r = " << r << ", disc " << k);
     const io::Number dx = text(dir.x()), dy = text(dir.y());
     const certify::ExactMaxIcs e = certify::exact_complete_max_ics(spec, k, dx, dy, 30);
     if (!std::isfinite(e.width)) continue;  // another kind of event (a jam end turning into an opening)
@@ -990,7 +1003,7 @@ TEST_CASE("complete certifier: on random grasps a pair parting across the width 
     // across one of its edges plus 2r (the widths computed here from the vertices).
     const double L = std::stod(e.value);
     const int o = e.i == k ? e.j : e.i;
-    const Vec2 at = ks.discs[k] + L * dir.normalized();
+    const Vec2 at = ks.discs[k] + L * dir;
     const double dist = (at - ks.discs[o]).norm();
     double nearest = INFINITY;
     const size_t n = ks.polygon.size();
@@ -1020,6 +1033,7 @@ TEST_CASE("complete certifier: on random grasps a pair parting across the width 
       CHECK(rep.verdict == (offset[0] == '-' ? Verdict::Certified : Verdict::Refuted));
     }
   }
+  WARN(widths << " width events among " << tried << " openings");
   CHECK(widths == 4);
   CHECK(tried <= 12);  // most openings are width events
 }
