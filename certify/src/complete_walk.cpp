@@ -636,7 +636,9 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       if (chosen) {
         const auto& [g, at] = *chosen;
         len = std::max(len, s - at.s);
-        touches.erase(std::remove_if(touches.begin(), touches.end(), [&](double e) { return e > at.s; }), touches.end());
+        const double back_to = at.s;  // (a structured binding: not capturable in C++17)
+        touches.erase(std::remove_if(touches.begin(), touches.end(), [&](double e) { return e > back_to; }),
+                      touches.end());
         s = at.s;
         witness = at.witness;
         slab = g;
