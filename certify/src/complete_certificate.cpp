@@ -385,11 +385,29 @@ bool at_rising_precision(F f) {
 }
 }  // namespace
 
-int width_sign(const Body& body, const QPoint& x, int edge) {
-  const size_t n = body.difference.size();
+namespace {
+/// The outward normal of edge e of P - P (counter-clockwise), exact, unnormalised.
+QPoint edge_normal(const Body& body, int edge) {
   const QPoint& a = body.difference[edge];
-  const QPoint& b = body.difference[(edge + 1) % n];
-  const QPoint nn{b[1] - a[1], a[0] - b[0]};
+  const QPoint& b = body.difference[(edge + 1) % body.difference.size()];
+  return {b[1] - a[1], a[0] - b[0]};
+}
+/// An orientation's exact point of the unit circle (as unit<NT>, in rationals).
+QPoint unit_q(const Orientation& o) {
+  const Q t = Q(o.t) + Q(o.t2), d = Q(1) + t * t;
+  const Q c = (Q(1) - t * t) / d, s = Q(2) * t / d;
+  switch (o.quarter) {
+    case 1: return {-s, c};
+    case 2: return {-c, -s};
+    case 3: return {s, -c};
+    default: return {c, s};
+  }
+}
+}  // namespace
+
+int width_sign(const Body& body, const QPoint& x, int edge) {
+  const QPoint& a = body.difference[edge];
+  const QPoint nn = edge_normal(body, edge);
   const Q N = nn[0] * a[0] + nn[1] * a[1], M = nn[0] * nn[0] + nn[1] * nn[1];  // h_e = N / sqrt(M) > 0
   const Q x2 = x[0] * x[0] + x[1] * x[1];
   auto sgn = [](const Q& v) { return v > Q(0) ? 1 : v < Q(0) ? -1 : 0; };
@@ -405,21 +423,28 @@ int width_sign(const Body& body, const Motion& m, int i, int j, int edge, double
   return width_sign(body, qsub(m.at(i, sq), m.at(j, sq)), edge);
 }
 
+bool touches_in_arc(const Body& body, const Motion& m, int i, int j, int edge, double s, const Box& box) {
+  const Q sq(s);
+  const QPoint x = qsub(m.at(i, sq), m.at(j, sq)), n = edge_normal(body, edge);
+  // R(-theta) x turns clockwise as theta grows: from x_a (at a) to x_b (at b), an arc shorter
+  // than a half turn; n is in that closed wedge, and on x's side.
+  auto turned = [&](const Orientation& o) {
+    const QPoint e = unit_q(o);
+    return QPoint{x[0] * e[0] + x[1] * e[1], x[1] * e[0] - x[0] * e[1]};
+  };
+  const QPoint xa = turned(box.a), xb = box.point ? xa : turned(box.b);
+  return !(qcross(xb, n) < Q(0)) && !(qcross(n, xa) < Q(0)) && n[0] * xa[0] + n[1] * xa[1] > Q(0);
+}
+
 double normal_orientation(const Body& body, const std::array<double, 2>& x, int edge) {
-  const size_t n = body.difference.size();
-  const QPoint& a = body.difference[edge];
-  const QPoint& b = body.difference[(edge + 1) % n];
-  const double nx = (b[1] - a[1]).doubleValue(), ny = (a[0] - b[0]).doubleValue();
+  const QPoint nq = edge_normal(body, edge);
+  const double nx = nq[0].doubleValue(), ny = nq[1].doubleValue();
   return std::remainder(std::atan2(x[1], x[0]) - std::atan2(ny, nx), 2 * M_PI);
 }
 
 Orientation normal_orientation_fine(const Body& body, const Motion& m, int i, int j, int edge, double s) {
   const Q sq(s);
-  const QPoint x = qsub(m.at(i, sq), m.at(j, sq));
-  const size_t n = body.difference.size();
-  const QPoint& a = body.difference[edge];
-  const QPoint& b = body.difference[(edge + 1) % n];
-  const QPoint nn{b[1] - a[1], a[0] - b[0]};
+  const QPoint x = qsub(m.at(i, sq), m.at(j, sq)), nn = edge_normal(body, edge);
   // (cos, sin) of the turn from n to x, times |n| |x|: exact rationals.
   Q C = nn[0] * x[0] + nn[1] * x[1], S = qcross(nn, x);
   Orientation o = orientation(std::atan2(S.doubleValue(), C.doubleValue()));

@@ -111,6 +111,9 @@ class Checker {
 /// +1 nearer, 0 exactly at it (the C-obstacles touch when x turns onto the normal), -1 farther.
 int width_sign(const Body& body, const QPoint& x, int edge);
 int width_sign(const Body& body, const Motion& m, int i, int j, int edge, double s);
+/// The pair's C-obstacles touch at an orientation of the box's arc at s, given width_sign 0
+/// there: the orientation turning edge e's normal onto Q_i - Q_j lies in the closed arc (exact).
+bool touches_in_arc(const Body& body, const Motion& m, int i, int j, int edge, double s, const Box& box);
 /// The orientation turning edge e's outward normal onto x (floating point, in [-pi, pi)).
 double normal_orientation(const Body& body, const std::array<double, 2>& x, int edge);
 /// The same for x = Q_i - Q_j at s, as an Orientation within about 1e-32 of it (its half-angle

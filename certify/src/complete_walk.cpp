@@ -385,9 +385,8 @@ class Prover {
   /// (M) for the pairs one at a time, the box check or else the width of P across the edge of
   /// P - P the pair's direction points to (exact in the distance: a pair about to part at the
   /// edge's normal is proven however small its margin). *touch: the width is attained exactly at
-  /// an end of the box in s and the orientation where the pair then touches lies in the arc
-  /// (within 1e-9: the neighbouring arc is the slab's too, and a slab's ends are deep in jams,
-  /// where no pair touches): zero margin.
+  /// an end of the box in s and the orientation where the pair then touches lies in the box's
+  /// closed arc (both exact): zero margin.
   bool pairs_by_width(const Motion& m, const Box& bx, double a, double b, bool leaf, bool* touch) {
     bool touched = false;
     for (const auto& pr : kPairs) {
@@ -402,13 +401,7 @@ class Prover {
       for (double s : moves && bx.s1 > bx.s0 ? std::vector<double>{bx.s0, bx.s1} : std::vector<double>{bx.s0}) {
         const int w = width_sign(body_, m, i, j, e, s);
         if (w < 0) return false;
-        if (w == 0) {
-          const auto pi = m.approx(i, s), pj = m.approx(j, s);
-          const double th = normal_orientation(body_, {pi[0] - pj[0], pi[1] - pj[1]}, e);
-          const double t = a + std::remainder(th - a, 2 * M_PI);  // th as an angle near a
-          const double t2 = t < a - 1e-9 ? t + 2 * M_PI : t;
-          if (t2 <= b + 1e-9) touched = true;
-        }
+        if (w == 0 && touches_in_arc(body_, m, i, j, e, s, bx)) touched = true;
       }
       if (!prove([&](const auto& c) { return c.in_edge_cone(i, j, bx, m, e); }, leaf)) return false;
       high_precision = true;  // width_sign is exact rational arithmetic
