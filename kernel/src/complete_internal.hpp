@@ -64,4 +64,12 @@ struct JamWalk {
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
                  double sign, int* evaluations);
 
+/// The same walk on max(jam margin of `first`, jam margin of `second`) (sign +1): the first
+/// orientation where both configurations are jammed to below the level. For a step of one disc
+/// along a line these are the step's two ends, and the jam margin at a fixed orientation is
+/// convex in the travel (docs/math.md, section 7), so there it stays below the level
+/// throughout the step. `went_negative` follows `first`.
+JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,
+                       double length, double level, double eta, int* evaluations);
+
 }  // namespace ics::kernel::complete_detail

@@ -1,6 +1,7 @@
 // The complete MaxICS: the largest travel of one disc with the object's component bounded.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "complete_internal.hpp"
 
@@ -23,36 +24,50 @@ struct Interval {
   double lo, hi;
 };
 
-/// Result of a walk in theta at fixed travel.
+/// Result of a walk in theta across one step of the motion.
 struct Walk {
-  bool pair_failed = false;  ///< a pair margin came within eta of pair_level
+  bool pair_failed = false;  ///< a pair margin came within eta of zero at one of the step's ends
   int pair = -1;
   double theta = 0.0;        ///< where the walk stopped
-  bool crossed_gap = false;  ///< the jam margin was negative somewhere along the walk
+  bool crossed_gap = false;  ///< the jam margin at the step's start was negative somewhere along the walk
 };
 
-/// Walks from `from` in direction sigma for at most `length` radians. Fails as soon as a pair
-/// margin is within eta of pair_level; stops (success) where the jam margin is at most
-/// jam_level, when jam_level is finite. Steps never pass a level (Lipschitz bounds).
-Walk walk(const CompleteSlices& sl, double from, double sigma, double length, double pair_level, double jam_level,
-          double eta, int* evaluations) {
+/// Walks from `from` in direction sigma for at most `length` radians over the step from
+/// configuration `a` to configuration `b`. Fails as soon as a pair margin is within pair_eta of
+/// zero at either end (in closed form); with `jam`, stops (success) at the first orientation
+/// where the jam margins at both ends are below -wall. Both tests at the two ends decide the
+/// whole step: at a fixed orientation the pair margin is concave and the jam margin convex in
+/// the travel (docs/math.md, section 7).
+Walk walk(const CompleteSlices& a, const CompleteSlices& b, double from, double sigma, double length, double wall,
+          double pair_eta, bool jam, int* evaluations) {
   Walk w;
   double t_pair = INFINITY;
-  for (int k = 0; k < 3; ++k) {
-    const int i = kPairs[k][0], j = kPairs[k][1];
-    const double t = sl.pair_margin(i, j, from) - pair_level <= eta
-                         ? 0.0
-                         : sl.pair_first_level(i, j, from, sigma, pair_level + eta, length);
-    if (t < t_pair) t_pair = t, w.pair = k;
-  }
+  for (const CompleteSlices* sl : {&a, &b})
+    for (int k = 0; k < 3; ++k) {
+      const int i = kPairs[k][0], j = kPairs[k][1];
+      const double t = sl->pair_margin(i, j, from) <= pair_eta
+                           ? 0.0
+                           : sl->pair_first_level(i, j, from, sigma, pair_eta, length);
+      if (t < t_pair) t_pair = t, w.pair = k;
+    }
   const double end = std::min(t_pair, length);
-  if (!std::isfinite(jam_level)) {
+  // A pair apart where the start had no hole (the reachable interval's ends lie a tolerance into
+  // the jam band, and the walk's samples can step over a neck only the start has) is a merge:
+  // the opening belongs to a hole across the neck.
+  auto classify = [&] {
+    if (w.pair_failed && !w.crossed_gap) {
+      ++*evaluations;
+      w.crossed_gap = a.jam_margin(w.theta) < 0;
+    }
+  };
+  if (!jam) {
     w.pair_failed = t_pair <= length;
     w.theta = from + sigma * end;
+    classify();
     return w;
   }
   const complete_detail::JamWalk j =
-      complete_detail::walk_jam(sl, from, sigma, end, jam_level, eta, 1.0, evaluations);
+      complete_detail::walk_jam_joint(a, b, from, sigma, end, -1.05 * wall, 0.05 * wall, evaluations);
   w.crossed_gap = j.went_negative;
   if (std::isfinite(j.t)) {
     w.theta = from + sigma * j.t;
@@ -60,8 +75,48 @@ Walk walk(const CompleteSlices& sl, double from, double sigma, double length, do
   }
   w.pair_failed = t_pair <= length;
   w.theta = from + sigma * end;
+  classify();
   return w;
 }
+
+/// Does the hole at some orientation of [lo, hi] last through the step from travel s to s + D?
+/// `at(t)` gives the configuration at travel t. At a fixed theta the jam margin f is convex in
+/// the travel (docs/math.md, section 7), and it moves by at most the travel (one disc moves, the
+/// fit by at most as much). So f stays positive on the step if f(s) + f(s + D) > D, or if f(s + D)
+/// > 0 and f(s + 2D) <= f(s + D) (f does not rise past the end: it falls all through the step), or
+/// if f(s) >= -band and f(s - D) <= f(s) (it does not fall before the start: it rises all
+/// through; an immobilizing start has f(s) = 0 within the tolerance). Otherwise the step may
+/// hold a dip of the margin, which shorter steps resolve. Tried at the middle of [lo, hi], then
+/// at the deepest points of the holes at both ends of the step (`a`, `b`: the configurations
+/// at s and s + D).
+template <class At>
+bool hole_lasts(const At& at, const CompleteSlices& a, const CompleteSlices& b, double s, double D, double lo,
+                double hi, double band, int* evaluations) {
+  std::optional<CompleteSlices> before, after;
+  auto lasts_at = [&](double theta) {
+    const double j0 = a.jam_margin(theta), j1 = b.jam_margin(theta);
+    *evaluations += 2;
+    if (j0 + j1 > D) return true;
+    if (j1 > 0) {
+      if (!after) after.emplace(at(s + 2 * D));
+      ++*evaluations;
+      if (after->jam_margin(theta) <= j1) return true;
+    }
+    if (j0 >= -band) {
+      if (!before) before.emplace(at(s - D));
+      ++*evaluations;
+      if (before->jam_margin(theta) <= j0) return true;
+    }
+    return false;
+  };
+  if (lasts_at(0.5 * (lo + hi))) return true;
+  if (hi - lo <= 0) return false;
+  *evaluations += 120;
+  return lasts_at(a.deepest_hole(lo, hi, 60)) || lasts_at(b.deepest_hole(lo, hi, 60));
+}
+
+/// Radians: the hole scan joins holes closer than this.
+constexpr double kNoiseGap = 1e-9;
 
 /// The sub-intervals of [a, b] where the jam margin is >= -eta (the hole, within eta).
 std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, double eta, int* evaluations) {
@@ -78,8 +133,16 @@ std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, dou
         : complete_detail::walk_jam(sl, theta, +1, b - theta, 0.5 * eta, 0.5 * eta, -1.0, evaluations);
     if (!std::isfinite(w.t)) break;
     theta += std::max(w.t, 1e-15);
-    if (inside) out.push_back({start, theta});
-    else start = theta;
+    if (inside) {
+      out.push_back({start, theta});
+    } else if (!out.empty() && theta - out.back().hi < kNoiseGap) {
+      // A band narrower than that between two holes is the margin's rounding near a flat neck
+      // (one scan cut 12399 holes there): one hole (conservative, as for shallow bands).
+      start = out.back().lo;
+      out.pop_back();
+    } else {
+      start = theta;
+    }
     inside = !inside;
   }
   if (inside) out.push_back({start, b});
@@ -172,6 +235,7 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
   const double tol_travel = options.travel_tolerance * d, limit = options.max_travel * d;
   const double hole_tol = std::max(options.cage.contact_tolerance * d, scene_rounding(scene));
   const double robust = options.hole_tolerance * d;
+  const double pair_tol = scene_rounding(scene);  // a pair margin within this of zero is a pair apart
   const double two_pi = 2 * M_PI;
   const double record = options.record_at > 0 ? std::min(options.record_at * d, limit) : -1.0;
   auto record_reach = [&] {
@@ -179,6 +243,10 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
     for (const Interval& I : reach) out.reach.intervals.push_back({I.lo, I.hi});
   };
   double s = 0, step = 0.05 * d;
+  // The smallest travel where a step failed: after a failure the steps bisect [s, bound] (a step
+  // that succeeds with D is followed by one of half the rest, not by one of 2 D past the bound:
+  // 30 steps to the travel tolerance, not 60).
+  double bound = INFINITY;
   Scene moved = scene;
   auto slices_at = [&](double travel) {
     moved.discs[k] = scene.discs[k] + travel * v;
@@ -199,47 +267,55 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
     // Steps land exactly on the recording travel and on the limit.
     const double stop = s < record ? record : limit;
     const double D = std::min(step, stop - s);
-    const double eta = 0.05 * D;
-    const CompleteSlices sl = slices_at(s);
-    // Extend each reachable interval to where the jam margin is below -D, checking every pair
-    // margin stays above D / 2 over it.
+    const CompleteSlices sl = slices_at(s), next = slices_at(s + D);
+    // The scan takes a jam margin above -band for a hole: a band shallower than that joins the
+    // intervals on its sides (conservative: the reachable set only grows). It was 0.01 x the
+    // step, and a triangle's band 6.5e-4 deep at the first step (0.065) joined an interval
+    // 1.6 rad away whose opening ended the walk at 0.113, below the ICS MaxICS 0.311; now
+    // 1e-4 x the step, never below the contact tolerance, and at least the hole tolerance.
+    const double band = std::max(robust, std::min(0.01 * D, std::max(hole_tol, 1e-4 * D)));
+    // How deep a band must be, at both ends of the step, to stop the extension: about the
+    // step's length (as the Lipschitz rule's extension to jam margin -D was, so that at the
+    // travel tolerance necks 1e-10 diameters deep are resolved), at most twice the scan's
+    // tolerance, never less than the planner's hole tolerance.
+    const double wall = std::max(robust, std::min(2 * band, 1.05 * D));
+    // Extend each reachable interval, over the step, to the first orientation jammed at both of
+    // its ends (there it is jammed throughout: a wall the object cannot pass during the step),
+    // checking every pair meets over it at both ends (then throughout).
     std::vector<Interval> ext;
-    bool ok = true;
+    bool ok = true, lasts = true;
     for (const Interval& I : reach) {
-      const Walk inner = walk(sl, I.lo, +1, I.hi - I.lo, 0.5 * D, -INFINITY, eta, &out.evaluations);
+      const Walk inner = walk(sl, next, I.lo, +1, I.hi - I.lo, wall, pair_tol, false, &out.evaluations);
       if (inner.pair_failed) {
         ok = false, last_fail = inner;
         break;
       }
       const double room = two_pi - (I.hi - I.lo);
-      const Walk up = walk(sl, I.hi, +1, room, 0.5 * D, -D - eta, eta, &out.evaluations);
+      const Walk up = walk(sl, next, I.hi, +1, room, wall, pair_tol, true, &out.evaluations);
       if (up.pair_failed) {
         ok = false, last_fail = up;
         break;
       }
-      const Walk down = walk(sl, I.lo, -1, room - (up.theta - I.hi), 0.5 * D, -D - eta, eta, &out.evaluations);
+      const Walk down = walk(sl, next, I.lo, -1, room - (up.theta - I.hi), wall, pair_tol, true, &out.evaluations);
       if (down.pair_failed) {
         ok = false, last_fail = down;
+        break;
+      }
+      if (!hole_lasts(slices_at, sl, next, s, D, I.lo, I.hi, band, &out.evaluations)) {
+        ok = false, lasts = false, vanished_theta = 0.5 * (I.lo + I.hi);
         break;
       }
       ext.push_back({down.theta, up.theta});
     }
     if (ok) {
-      const CompleteSlices next = slices_at(s + D);
       std::vector<Interval> holes;
-      // The scan takes a jam margin above -tolerance for a hole: a band shallower than that
-      // joins the intervals on its sides (conservative: the reachable set only grows). It was
-      // 0.01 x the step, and a triangle's band 6.5e-4 deep at the first step (0.065) joined an
-      // interval 1.6 rad away whose opening ended the walk at 0.113, below the ICS MaxICS 0.311;
-      // now 1e-4 x the step, never below the contact tolerance, and at least the hole tolerance.
       for (const Interval& E : merged(ext)) {
-        const auto h = holes_in(next, E.lo, E.hi, std::max(robust, std::min(0.01 * D, std::max(hole_tol, 1e-4 * D))),
-                                &out.evaluations);
+        const auto h = holes_in(next, E.lo, E.hi, band, &out.evaluations);
         holes.insert(holes.end(), h.begin(), h.end());
       }
       // A hole of the extension that meets no reachable interval lies past a jam band the
-      // extension crossed (its depth is less than D): reachable only if the band opens, which
-      // smaller steps decide. Accepting it here would make it reachable for good, and report its
+      // extension crossed (jammed at one end of the step only): reachable only if the band
+      // opens, which smaller steps decide. Accepting it here would make it reachable for good, and report its
       // opening as the cage's (the certifier found one: a band 0.03 deep taken for a merge).
       bool crossed = false;
       for (const Interval& h : holes) {
@@ -248,6 +324,7 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
         crossed = crossed || !meets;
       }
       if (crossed && D > tol_travel) {
+        bound = std::min(bound, s + D);
         step = 0.5 * D;
         continue;
       }
@@ -260,6 +337,21 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
         for (const Interval& h : holes) kept = kept || (h.lo <= ext[i].hi && h.hi >= ext[i].lo);
         if (!kept && !lost) lost = true, vanished_theta = 0.5 * (reach[i].lo + reach[i].hi);
       }
+      // A part that splits off and vanishes within one step shows at neither end (a nonagon's
+      // hole split and one part vanished in a step of 0.25 of the move; the walk reported the
+      // other part's end, 0.04 later). So the holes at the step's middle that meet a reachable
+      // interval must each meet one at its end; else shorter steps, down to a squeeze.
+      if (!lost && !holes.empty()) {
+        const CompleteSlices half = slices_at(s + 0.5 * D);
+        for (const Interval& E : merged(ext)) {
+          for (const Interval& h : holes_in(half, E.lo, E.hi, band, &out.evaluations)) {
+            bool reachable = false, kept = false;
+            for (const Interval& I : reach) reachable = reachable || (h.lo <= I.hi && h.hi >= I.lo);
+            for (const Interval& g : holes) kept = kept || (h.lo <= g.hi && h.hi >= g.lo);
+            if (reachable && !kept && !lost) lost = true, vanished_theta = 0.5 * (h.lo + h.hi);
+          }
+        }
+      }
       if (holes.empty() || lost) {
         ok = false;
         vanished = true;
@@ -267,13 +359,22 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
         s = D == stop - s ? stop : s + D;
         reach = merged(holes);
         ++out.steps;
-        step = 2 * D;
+        // Within the travel tolerance of the bound: past it again (the failure there may have
+        // come from a step's longer extension, not from an event), so the walk always ends with
+        // a failure at a step no longer than the tolerance, and never crawls up to a bound.
+        if (std::isfinite(bound) && bound - s > 2 * tol_travel) {
+          step = std::max(0.5 * (bound - s), std::min(2 * D, bound - s));
+        } else {
+          bound = INFINITY;
+          step = 2 * D;
+        }
         continue;
       }
     } else {
-      vanished = false;
+      vanished = !lasts;
     }
     if (D <= tol_travel) break;
+    bound = std::min(bound, s + D);
     step = 0.5 * D;
   }
   out.max_ics = s;

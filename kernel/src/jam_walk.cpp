@@ -6,19 +6,47 @@
 
 namespace ics::kernel::complete_detail {
 
-JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
-                 double sign, int* evaluations) {
-  JamWalk w;
-  const double lj = std::max(sl.jam_lipschitz(), 1e-300);
+namespace {
+/// The jam margin of one configuration; probes start from the fit where the walk last stood.
+struct SliceField {
+  const CompleteSlices& sl;
   FitHint hint;
-  auto g = [&](double t, OffsetFit* fit) {
-    OffsetFit f;
+  OffsetFit last;
+  static constexpr int cost = 1;
+  double lipschitz() const { return sl.jam_lipschitz(); }
+  double operator()(double theta, OffsetFit* fit, bool* negative) {
     FitHint h = hint;
-    const double j = sl.jam_margin(from + sigma * t, &f, &h);
-    ++*evaluations;
-    if (j < 0) w.went_negative = true;
-    if (fit) *fit = f;
-    return sign * j;
+    const double j = sl.jam_margin(theta, &last, &h);
+    if (j < 0) *negative = true;
+    if (fit) *fit = last;
+    return j;
+  }
+  void anchor(double theta) { hint = {rotate(theta, last.u), last.contacts, true}; }
+};
+
+/// The larger of the jam margins of two configurations (a step's two ends); `negative` follows
+/// the first one (the walk passed where there was no hole at the step's start).
+struct JointField {
+  SliceField a, b;
+  static constexpr int cost = 2;
+  double lipschitz() const { return std::max(a.lipschitz(), b.lipschitz()); }
+  double operator()(double theta, OffsetFit* fit, bool* negative) {
+    bool ignored = false;
+    const double ja = a(theta, nullptr, negative), jb = b(theta, nullptr, &ignored);
+    if (fit) *fit = ja >= jb ? a.last : b.last;
+    return std::max(ja, jb);
+  }
+  void anchor(double theta) { a.anchor(theta), b.anchor(theta); }
+};
+
+template <class Field>
+JamWalk walk_field(Field& field, double from, double sigma, double length, double level, double eta, double sign,
+                   int* evaluations) {
+  JamWalk w;
+  const double lj = std::max(field.lipschitz(), 1e-300);
+  auto g = [&](double t, OffsetFit* fit) {
+    *evaluations += Field::cost;
+    return sign * field(from + sigma * t, fit, &w.went_negative);
   };
   auto found = [&](double t, double v, const OffsetFit& f) {
     w.t = t, w.value = v, w.fit = f;
@@ -75,7 +103,7 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
   for (int guard = 0; guard < 1000000; ++guard) {
     OffsetFit fit;
     const double v = g(t, &fit);
-    hint = {rotate(from + sigma * t, fit.u), fit.contacts, true};
+    field.anchor(from + sigma * t);
     if (v - level <= eta) return found(t, v, fit);
     if (t >= length) {
       w.value = v, w.fit = fit;
@@ -134,6 +162,19 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
     t = std::min(length, t + step);
   }
   return w;
+}
+}  // namespace
+
+JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
+                 double sign, int* evaluations) {
+  SliceField field{sl, {}, {}};
+  return walk_field(field, from, sigma, length, level, eta, sign, evaluations);
+}
+
+JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,
+                       double length, double level, double eta, int* evaluations) {
+  JointField field{{first, {}, {}}, {second, {}, {}}};
+  return walk_field(field, from, sigma, length, level, eta, 1.0, evaluations);
 }
 
 }  // namespace ics::kernel::complete_detail

@@ -609,14 +609,38 @@ TEST_CASE("regression: a complete plan whose closing move crushes a hole split o
   REQUIRE(plan.steps.size() == 28);
   const certify::Report rep = certify::certify_plan(plan);
   CHECK(rep.criterion == kernel::Criterion::Complete);
-  CHECK(rep.verdict == Verdict::Refuted);
+  CHECK(rep.verdict != Verdict::Certified);
+  CHECK(rep.verdict != Verdict::Critical);
   REQUIRE(rep.first_failure);
-  CHECK(*rep.first_failure == 9);
-  REQUIRE(rep.steps[9].witness);
-  CHECK(rep.steps[9].witness->kind == "squeeze");
-  CHECK(rep.steps[9].witness->s > 0.75);
-  CHECK(rep.steps[9].witness->s < 0.8);
-  // The kernel's walk from the two holes at the step's start agrees: a squeeze on the way.
+  // Since 2026-12-20 the kernel's walk of every reachable part sees an earlier squeeze: step 7
+  // (translate: close disc 2) splits the hole twice, and a part near 0.96 rad vanishes at 0.27
+  // of the move (before, the splits and the end fell inside one step of the walk). The proof
+  // follows another part, so the step is `undecided` there, and the squeeze of step 9 is not
+  // reached. The jam margins on a grid (no walk) show the part's end.
+  CHECK(*rep.first_failure == 7);
+  REQUIRE(rep.steps[7].witness);
+  CHECK(rep.steps[7].witness->kind == "unproven");
+  CHECK(rep.steps[7].witness->note.find("shrink to nothing") != std::string::npos);
+  const double at7 = rep.steps[7].witness->s;
+  CHECK(at7 > 0.25);
+  CHECK(at7 < 0.29);
+  {
+    const kernel::Scene before = scene_before_step(plan, 7), after = scene_before_step(plan, 8);
+    auto largest_margin = [&](double f, double lo, double hi) {
+      kernel::Scene at = before;
+      at.discs[2] = before.discs[2] + f * (after.discs[2] - before.discs[2]);
+      const kernel::CompleteSlices sl(at);
+      double best = -INFINITY;
+      for (int i = 0; i <= 2000; ++i) best = std::max(best, sl.jam_margin(lo + (hi - lo) * i / 2000));
+      return best;
+    };
+    // Before: a part between two jam bands (0.88 and 1.05 rad at 0.24 of the move), then none.
+    CHECK(largest_margin(at7 - 0.02, 0.85, 1.1) > 0);
+    CHECK(largest_margin(at7 + 0.02, 0.85, 1.1) < 0);
+    CHECK(largest_margin(at7 - 0.02, 0.5, 0.85) < 0);  // the band on one side
+    CHECK(largest_margin(at7 - 0.02, 1.1, 1.15) < 0);  // and on the other
+  }
+  // The kernel's walk of step 9 from its two holes agrees: a squeeze on the way.
   kernel::Scene s = scene_before_step(plan, 9);
   REQUIRE(plan.steps[8].object_pose);
   const auto& pose = *plan.steps[8].object_pose;
@@ -631,9 +655,18 @@ TEST_CASE("regression: a complete plan whose closing move crushes a hole split o
   const kernel::CompleteMaxIcs walk =
       kernel::max_ics_complete(s, 1, (to - s.discs[1]) / length, kernel::ReachableSet{{{a.lo, a.hi}, {b.lo, b.hi}}}, m);
   CHECK(walk.event.kind == kernel::CompleteMotionEvent::Kind::Vanishes);
-  // Planned again since (the same scene and goal, `ics plan --criterion complete`): 26 moves, certified.
+  // Planned again on 2026-12-14 (the same scene and goal): 26 moves, which were certified until
+  // the walk saw that step 7 squeezes a part split off in it (1.0 to 1.24 rad vanishes at 0.19).
+  const io::PlanSpec squeezes = io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-squeezes-split-part.json");
+  CHECK(squeezes.steps.size() == 26);
+  const certify::Report rs = certify::certify_plan(squeezes);
+  CHECK(rs.verdict == Verdict::Undecided);
+  REQUIRE(rs.first_failure);
+  CHECK(*rs.first_failure == 7);
+  // Planned again on 2026-12-20 (`ics plan --criterion complete`, the same scene and goal): 29
+  // moves, certified.
   const io::PlanSpec again = io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-replanned.json");
-  CHECK(again.steps.size() == 26);
+  CHECK(again.steps.size() == 29);
   CHECK(certify::certify_plan(again).verdict == Verdict::Certified);
 }
 
@@ -688,9 +721,44 @@ TEST_CASE("regression: a pair parted inside the slab beside a shallow band next 
   CHECK(slices_at(0.95).pair_margin(0, 1, 0.4) > 0);
   CHECK(slices_at(0.97).pair_margin(0, 1, 0.4) < 0);
   CHECK(slices_at(0.97).jam_margin(0.45) < 0);
-  const certify::Report rep = certify::certify_plan(plan);
+  // Step 15 alone, from where step 14 leaves the discs and the object (the same decimals), proven
+  // by the complete criterion's certificates (not the paper's criterion first).
+  REQUIRE(plan.steps[14].object_pose);
+  io::PlanSpec rest = plan;
+  std::array<io::Point, 3> discs = *plan.scene.discs;
+  for (int i = 0; i < 15; ++i) discs[plan.steps[i].disc] = plan.steps[i].to;
+  rest.scene.discs = discs;
+  rest.scene.object_pose = *plan.steps[14].object_pose;
+  rest.steps = {plan.steps[15]};
+  certify::CertifyOptions opt;
+  opt.ics_first = false;
+  const certify::Report rep = certify::certify_plan(rest, opt);
   CHECK(rep.criterion == kernel::Criterion::Complete);
   CHECK(rep.verdict == Verdict::Certified);
+  // The whole plan is not certified since 2026-12-20: in step 14 (close disc 2) the object's hole
+  // splits at 0.12 of the move (a band near 1.21 rad, 1.7e-2 deep by 0.38) and the part beyond it
+  // shrinks to nothing at 0.39, a squeeze the kernel's walk had stepped over (docs/math.md,
+  // section 7); step 18 repeats it (the next translation cycle). The proof follows the other
+  // part: `undecided`. The jam margins on a grid show it.
+  const certify::Report whole = certify::certify_plan(plan);
+  CHECK(whole.verdict == Verdict::Undecided);
+  REQUIRE(whole.first_failure);
+  CHECK(*whole.first_failure == 14);
+  const kernel::Scene b14 = scene_before_step(plan, 14);
+  const Vec2 from14 = b14.discs[2], to14(plan.steps[14].to[0].value, plan.steps[14].to[1].value);
+  REQUIRE(plan.steps[14].disc == 2);
+  auto largest_margin = [&](double f, double lo, double hi) {
+    kernel::Scene at = b14;
+    at.discs[2] = from14 + f * (to14 - from14);
+    const kernel::CompleteSlices sl(at);
+    double best = -INFINITY;
+    for (int i = 0; i <= 2000; ++i) best = std::max(best, sl.jam_margin(lo + (hi - lo) * i / 2000));
+    return best;
+  };
+  CHECK(largest_margin(0.36, 1.3, 1.7) > 0);      // the part, before
+  CHECK(largest_margin(0.36, 1.22, 1.25) < 0);    // the band beside it
+  CHECK(largest_margin(0.36, 0.62, 1.10) > 0);    // the other part
+  CHECK(largest_margin(0.42, 1.25, 1.8) < 0);     // the part is gone
 }
 
 TEST_CASE("regression: a closing move taken past the immobilizing grasp was not refuted (the squeeze is proven now)",
@@ -765,7 +833,7 @@ void check_proven_escape_in_last_step(const io::PlanSpec& plan) {
 
 TEST_CASE("regression: an escape through a merge late in a long move was not proven (the hole had left the slab's middle)",
           "[certify][complete][regression]") {
-  // The first four moves of nonagon-complete-plan-replanned.json (a nonagon at 1e6, scale 1e3),
+  // The first four moves of nonagon-complete-plan-squeezes-split-part.json (a nonagon at 1e6, scale 1e3),
   // the fourth (translate: move disc 1) lengthened twice: past the complete MaxICS, where the
   // object's interval merges with one that opens. The refutation of a later step looked for the
   // hole at the slab's middle at the step's start, where there was none by then: `unproven` at

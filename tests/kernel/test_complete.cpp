@@ -368,15 +368,97 @@ TEST_CASE("regression: a reachable hole that vanished while another lived on was
   CHECK(both.max_ics / length < 0.9);
   CHECK(both.event.theta > b.lo - 0.3);
   CHECK(both.event.theta < b.hi + 0.3);
-  // The jam margin on a grid around B (no walk): a hole before the event, none 2% of the move after.
-  auto largest_margin = [&](double travel) {
+  // The jam margin on a grid (no walk): near the event's orientation a hole before the event and
+  // none 2% of the move after. B's two parts after its split vanish at different travels (the
+  // part around 1.76 rad at 0.730 of the move, the one around 1.95 at 0.771, grid values); the
+  // first is the squeeze. Until 2026-12-20 the walk said about 0.77, the second part's end; with
+  // steps checked at their ends only, the split and the first part's end fell inside one step
+  // (from 0.50 to 0.75 of the move), and the holes at each step's middle now show it.
+  auto largest_margin = [&](double travel, double lo, double hi) {
     kernel::Scene at = s;
     at.discs[1] = s.discs[1] + travel * dir;
     const kernel::CompleteSlices sl(at);
     double best = -INFINITY;
-    for (int i = 0; i <= 4000; ++i) best = std::max(best, sl.jam_margin(1.2 + 1.2 * i / 4000));
+    for (int i = 0; i <= 1000; ++i) best = std::max(best, sl.jam_margin(lo + (hi - lo) * i / 1000));
     return best;
   };
-  CHECK(largest_margin(both.max_ics - 0.02 * length) > 0);
-  CHECK(largest_margin(both.max_ics + 0.02 * length) < 0);
+  const double near_lo = both.event.theta - 0.1, near_hi = both.event.theta + 0.1;
+  CHECK(largest_margin(both.max_ics - 0.02 * length, near_lo, near_hi) > 0);
+  CHECK(largest_margin(both.max_ics + 0.02 * length, near_lo, near_hi) < 0);
+  // The first of B's parts to vanish: up to 2% of the move past the event a hole is left in B.
+  CHECK(largest_margin(both.max_ics + 0.02 * length, 1.2, 2.4) > 0);
+}
+
+TEST_CASE("complete margins along a straight move: the jam margin is convex, the pair margins concave in the travel",
+          "[complete][property]") {
+  // The complete MaxICS checks each step at its two ends only on the strength of this
+  // (docs/math.md, section 7). Midpoint convexity on random scenes (r = 0 and 0.05) and moves,
+  // at fixed orientations: for the kernel's fit on many triples, and for the brute-force
+  // minimisation on a few (an oracle that shares no code with the fit).
+  std::mt19937 rng(2012);
+  std::uniform_real_distribution<double> U(0, 1);
+  int triples = 0, brute = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const double r = trial % 2 ? 0.05 : 0.0;
+    const kernel::Scene s = random_scene(rng, 3 + trial % 6, r);
+    const int k = trial % 3;
+    const Vec2 v = kernel::rotate(2 * M_PI * U(rng), Vec2(1, 0));
+    auto at = [&](double t) {
+      kernel::Scene m = s;
+      m.discs[k] += t * v;
+      return kernel::CompleteSlices(m);
+    };
+    for (int rep = 0; rep < 20; ++rep) {
+      const double theta = 2 * M_PI * U(rng), a = -0.5 + U(rng), b = a + 0.05 + 0.6 * U(rng);
+      const kernel::CompleteSlices sa = at(a), sb = at(b), sm = at(0.5 * (a + b));
+      INFO("trial " << trial << ", theta " << theta << ", travel [" << a << ", " << b << "]");
+      CHECK(sm.jam_margin(theta) <= 0.5 * (sa.jam_margin(theta) + sb.jam_margin(theta)) + 1e-12);
+      for (auto [i, j] : {std::pair{0, 1}, std::pair{1, 2}, std::pair{0, 2}})
+        CHECK(sm.pair_margin(i, j, theta) >= 0.5 * (sa.pair_margin(i, j, theta) + sb.pair_margin(i, j, theta)) - 1e-12);
+      ++triples;
+      if (rep < 2) {
+        // The same for min over u of max_i sd(q_i - u, P), minimised by golden sections.
+        auto fit = [&](double t) {
+          std::vector<Vec2> q;
+          for (int d = 0; d < 3; ++d) q.push_back(kernel::rotate(-theta, s.discs[d] + (d == k ? Vec2(t * v) : Vec2::Zero())));
+          return brute_offset_fit(s.polygon, q, 4.0);
+        };
+        CHECK(fit(0.5 * (a + b)) <= 0.5 * (fit(a) + fit(b)) + 1e-9);
+        ++brute;
+      }
+    }
+  }
+  CHECK(triples == 240);
+  CHECK(brute == 24);
+}
+
+TEST_CASE("regression: the complete MaxICS crawled up to its events (550 steps for one merge)", "[complete][regression]") {
+  // Steps were limited by Lipschitz bounds in the travel (pair margins above D / 2, an
+  // extension to jam margin -D), so near an event they shrank with the margin: on the
+  // benchmark's pool one merge took 550 steps and 2.2e5 jam margins. Checked at both ends of
+  // each step (convexity), the travel is bisected to its tolerance. The benchmark's generator
+  // (3..12-gons, r = 0 and 0.03, seed 1213), its first 16 grasps (up to 214 steps each before):
+  // each walk under 80 steps, never stricter than the paper's criterion.
+  std::mt19937 rng(1213);
+  std::uniform_real_distribution<double> U(-1, 1), A(-M_PI / 2 + 0.2, M_PI / 2 - 0.2);
+  int walked = 0, merges = 0;
+  while (walked < 16) {
+    kernel::Scene s;
+    s.polygon = oracle::random_convex_polygon(rng, 3 + walked % 10);
+    s.object_pose = {U(rng), U(rng), M_PI * U(rng)};
+    if (!oracle::random_immobilizing_grasp(rng, s, walked % 2 ? 0.0 : 0.03)) continue;
+    const int k = static_cast<int>(rng() % 3);
+    const Vec2 outward = -kernel::rotate(s.object_pose.theta, kernel::inward_normal(s.polygon, s.contact_edges[k]));
+    const Vec2 dir = kernel::rotate(A(rng), outward);
+    const kernel::MaxIcsResult ics = kernel::max_ics(s, k, dir);
+    if (ics.status != kernel::MaxIcsStatus::Ok) continue;
+    INFO("grasp " << walked << ", n = " << s.polygon.size());
+    const kernel::CompleteMaxIcs c = kernel::max_ics_complete(s, k, dir);
+    REQUIRE(c.status == kernel::MaxIcsStatus::Ok);
+    CHECK(c.steps < 80);
+    CHECK(c.max_ics >= ics.max_ics - 1e-9 * kernel::diameter(s.polygon));
+    merges += c.event.kind == kernel::CompleteMotionEvent::Kind::Merge;
+    ++walked;
+  }
+  CHECK(merges >= 4);  // the events that crawled most
 }

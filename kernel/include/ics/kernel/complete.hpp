@@ -221,10 +221,13 @@ struct CompleteMotionOptions {
 
 /// The largest travel of disc k along dir keeping the object caged under the complete
 /// criterion (COMPLETE.md section 4). The set of orientation intervals the object can reach is
-/// followed with steps no longer than what the pair and jam margins allow: a step of length D
-/// is taken only if, over the reachable intervals extended to where the jam margin falls below
-/// -D, every pair margin exceeds D / 2 (each margin moves by at most D and D / 2 per unit of
-/// travel). Splits are kept; a merge is seen as the extension reaching an opening.
+/// followed step by step, each step checked at its two ends: at a fixed orientation the jam
+/// margin is convex and the pair margins concave in the travel (docs/math.md, section 7), so
+/// an orientation jammed at both ends is a wall throughout the step and a pair meeting at both
+/// ends meets throughout. A step of length D is taken if every pair meets at both ends over the
+/// reachable intervals extended to the first walls, and each interval's hole lasts through it;
+/// the travel is bisected to the tolerance. Splits are kept; a merge is seen as the extension
+/// reaching an opening.
 CompleteMaxIcs max_ics_complete(const Scene& scene, int k, const Vec2& dir, const CompleteMotionOptions& options = {});
 /// The same from a reachable set (the object's pose in `scene` is not used; the set comes from a
 /// previous motion): for checking a sequence of moves.
