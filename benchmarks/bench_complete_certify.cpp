@@ -96,27 +96,28 @@ static void BM_ExactCompleteMaxIcsPentagon(benchmark::State& state) {
 BENCHMARK(BM_ExactCompleteMaxIcsPentagon)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
 namespace {
-/// A 68-move complete plan of a random heptagon (tests/certify/cases), as a plan file reads it.
-const io::PlanSpec& heptagon_plan() {
-  static const io::PlanSpec p =
-      io::load_plan(std::string(ICS_TEST_CASES) + "/heptagon-complete-plan-pair-parts-inside-slab.json");
+/// A 57-move complete plan of a random scene (tests/certify/cases), certified, as a plan file reads
+/// it. (It was the heptagon's 68-move plan until the kernel's walk found that one squeezing a part
+/// of the hole split off in its step 14: its certification now stops there.)
+const io::PlanSpec& long_plan() {
+  static const io::PlanSpec p = io::load_plan(std::string(ICS_TEST_CASES) + "/random-complete-plan-r4.json");
   return p;
 }
 }  // namespace
 
 // The whole complete certification of a planner's plan (the paper's certifier first, then boxes).
-static void BM_CertifyCompleteHeptagonPlan(benchmark::State& state) {
+static void BM_CertifyCompleteRandomPlan57(benchmark::State& state) {
   certify::CertifyOptions o;
   o.walk_every_part = state.range(0) != 0;
-  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(heptagon_plan(), o).verdict);
-  state.counters["steps"] = static_cast<double>(heptagon_plan().steps.size());
+  for (auto _ : state) benchmark::DoNotOptimize(certify::certify_plan(long_plan(), o).verdict);
+  state.counters["steps"] = static_cast<double>(long_plan().steps.size());
 }
-BENCHMARK(BM_CertifyCompleteHeptagonPlan)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_CertifyCompleteRandomPlan57)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 // Its part that is floating point: the kernel's walk of every reachable part through each caged
 // step (squeeze_check.hpp), here on the file's coordinates (the certifier uses its local frame).
-static void BM_SqueezeCheckHeptagonPlan(benchmark::State& state) {
-  const io::PlanSpec& p = heptagon_plan();
+static void BM_SqueezeCheckRandomPlan57(benchmark::State& state) {
+  const io::PlanSpec& p = long_plan();
   for (auto _ : state) {
     kernel::Scene s = io::to_kernel(p.scene);
     std::optional<kernel::ReachableSet> reach;
@@ -134,4 +135,4 @@ static void BM_SqueezeCheckHeptagonPlan(benchmark::State& state) {
     benchmark::DoNotOptimize(squeezed);
   }
 }
-BENCHMARK(BM_SqueezeCheckHeptagonPlan)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_SqueezeCheckRandomPlan57)->Unit(benchmark::kMillisecond)->Iterations(3);
