@@ -111,8 +111,11 @@ bool hole_lasts(const At& at, const CompleteSlices& a, const CompleteSlices& b, 
   };
   if (lasts_at(0.5 * (lo + hi))) return true;
   if (hi - lo <= 0) return false;
-  *evaluations += 120;
-  return lasts_at(a.deepest_hole(lo, hi, 60)) || lasts_at(b.deepest_hole(lo, hi, 60));
+  auto deepest = [&](const CompleteSlices& sl) {
+    *evaluations += 62;  // a golden section of 60 steps
+    return sl.deepest_hole(lo, hi, 60);
+  };
+  return lasts_at(deepest(a)) || lasts_at(deepest(b));
 }
 
 /// Radians: the hole scan joins holes closer than this.
