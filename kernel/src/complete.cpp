@@ -127,29 +127,42 @@ double CompleteSlices::pair_first_level(int i, int j, double from, double sigma,
 double CompleteSlices::pair_lipschitz(int i, int j) const { return 0.5 * (discs_[i] - discs_[j]).norm(); }
 
 OffsetFit CompleteSlices::fit(double theta, const std::vector<int>& which, const FitHint* hint) const {
+  return fit(theta, which.data(), static_cast<int>(which.size()), hint);
+}
+
+OffsetFit CompleteSlices::fit(double theta, const int* which, int count, const FitHint* hint) const {
   OffsetSolver solver{poly_, normals_, offsets_, {}, diam_};
-  solver.points.reserve(which.size());
   // R(-theta) once (the fit's callers evaluate it millions of times).
   const double c = std::cos(theta), s = std::sin(theta);
   auto turn_back = [&](const Vec2& v) { return Vec2(c * v.x() + s * v.y(), -s * v.x() + c * v.y()); };
   Vec2 mean = Vec2::Zero();
-  for (int i : which) solver.points.push_back(turn_back(discs_[i])), mean += solver.points.back();
-  std::vector<complete_detail::Piece> basis;
+  for (int k = 0; k < count; ++k) solver.points.push_back(turn_back(discs_[which[k]])), mean += solver.points.back();
+  complete_detail::Piece basis[3];
+  int basis_size = 0;
   if (hint && hint->set)
     for (const FeatureContact& c : hint->basis)
-      for (size_t k = 0; k < which.size(); ++k)
-        if (which[k] == c.disc) basis.push_back({static_cast<int>(k), c.vertex, c.index});
-  OffsetFit f = solver.solve(hint && hint->set ? turn_back(hint->tau) : Vec2(mean / static_cast<double>(which.size())),
-                             basis.empty() ? nullptr : &basis);
+      for (int k = 0; k < count; ++k)
+        if (which[k] == c.disc) {
+          if (basis_size < 3) basis[basis_size] = {k, c.vertex, c.index};
+          ++basis_size;  // more than three: not a basis the solver tries
+        }
+  OffsetFit f = solver.solve(hint && hint->set ? turn_back(hint->tau) : Vec2(mean / static_cast<double>(count)),
+                             basis_size ? basis : nullptr, basis_size);
   for (auto& c : f.contacts) c.disc = which[c.disc];
   return f;
 }
 
 double CompleteSlices::jam_margin(double theta, OffsetFit* out, FitHint* hint) const {
-  OffsetFit f = fit(theta, {0, 1, 2}, hint);
-  if (hint) *hint = {rotate(theta, f.u), f.contacts, true};
-  if (out) *out = f;
-  return f.s - r_;
+  static constexpr int all[3] = {0, 1, 2};
+  OffsetFit f = fit(theta, all, 3, hint);
+  if (hint) {
+    hint->tau = rotate(theta, f.u);
+    hint->basis = f.contacts;  // copy-assigned: reuses the hint's storage
+    hint->set = true;
+  }
+  const double margin = f.s - r_;
+  if (out) *out = std::move(f);
+  return margin;
 }
 
 Pose CompleteSlices::scene_pose(const Vec2& tau, double theta) const {
@@ -165,11 +178,14 @@ double CompleteSlices::clearance(const Vec2& tau, double theta) const {
 
 double CompleteSlices::deepest_hole(double lo, double hi, int iterations) const {
   const double g = (std::sqrt(5.0) - 1) / 2;
+  // Each fit starts from the previous one's basis (the points close in on each other, and a cold
+  // fit's local search costs ~50 times a warm one).
+  FitHint hint;
   double c = hi - g * (hi - lo), d = lo + g * (hi - lo);
-  double fc = jam_margin(c), fd = jam_margin(d);
+  double fc = jam_margin(c, nullptr, &hint), fd = jam_margin(d, nullptr, &hint);
   for (int it = 0; it < iterations && hi - lo > 1e-15; ++it) {
-    if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = jam_margin(c);
-    else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = jam_margin(d);
+    if (fc > fd) hi = d, d = c, fd = fc, c = hi - g * (hi - lo), fc = jam_margin(c, nullptr, &hint);
+    else lo = c, c = d, fc = fd, d = lo + g * (hi - lo), fd = jam_margin(d, nullptr, &hint);
   }
   return 0.5 * (lo + hi);
 }

@@ -19,10 +19,21 @@ struct Piece {
 /// the features nearest to the current minimiser, an optimality check (0 in the hull of the
 /// active subgradients), and every triple of pieces when that check fails.
 struct OffsetSolver {
+  /// At most three points, held in place (the fit runs millions of times in a walk).
+  struct Points {
+    Vec2 at[3];
+    int count = 0;
+    void push_back(const Vec2& p) { at[count++] = p; }
+    const Vec2& back() const { return at[count - 1]; }
+    size_t size() const { return static_cast<size_t>(count); }
+    const Vec2& operator[](int i) const { return at[i]; }
+    const Vec2* begin() const { return at; }
+    const Vec2* end() const { return at + count; }
+  };
   const std::vector<Vec2>& poly;
   const std::vector<Vec2>& normals;
   const std::vector<double>& offsets;
-  std::vector<Vec2> points;
+  Points points;
   double scale = 1.0;
 
   struct Best {
@@ -34,11 +45,15 @@ struct OffsetSolver {
   void add_candidate(const Vec2& u, double s_claim, Best& best) const;
   void solve_triple(const Piece& a, const Piece& b, const Piece& c, Best& best) const;
   void solve_pair(const Piece& a, const Piece& b, Best& best) const;
-  void search(const std::vector<Piece>& pieces, Best& best) const;
+  /// Pairs and triples of `pieces`; unless `every_triple`, only triples whose pieces may share a
+  /// basis (may_share_basis).
+  void search(const std::vector<Piece>& pieces, Best& best, bool every_triple) const;
+  static bool may_share_basis(const Piece& a, const Piece& b);
   std::vector<Piece> local_pieces(const Vec2& u) const;
   bool optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const;
-  /// From `start`; `basis`, when given, is tried first (the previous fit's, in a walk).
-  OffsetFit solve(const Vec2& start, const std::vector<Piece>* basis = nullptr) const;
+  /// From `start`; `basis` (`basis_size` pieces; 2 or 3 are used), when given, is tried first
+  /// (the previous fit's, in a walk).
+  OffsetFit solve(const Vec2& start, const Piece* basis = nullptr, int basis_size = 0) const;
 };
 
 }  // namespace ics::kernel::complete_detail

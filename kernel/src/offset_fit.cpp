@@ -162,18 +162,31 @@ void OffsetSolver::solve_pair(const Piece& a, const Piece& b, Best& best) const 
   if (s >= 0) add_candidate(y + s * nrm, s, best);
 }
 
-void OffsetSolver::search(const std::vector<Piece>& pieces, Best& best) const {
+// Two pieces of one point are active together only where sd(q - u, P) has a kink: inside P, on
+// its medial axis (two edge lines; through a vertex, the hull of its two edges' normals). Outside
+// P the signed distance is C1 (a vertex's circle meets its edges' lines with equal gradients), so a
+// point's vertex piece and another of its pieces are never both in a minimum's basis.
+bool OffsetSolver::may_share_basis(const Piece& a, const Piece& b) {
+  return a.point != b.point || (!a.vertex && !b.vertex);
+}
+
+void OffsetSolver::search(const std::vector<Piece>& pieces, Best& best, bool every_triple) const {
   const size_t m = pieces.size();
   for (size_t i = 0; i < m; ++i)
     for (size_t j = i + 1; j < m; ++j) {
       solve_pair(pieces[i], pieces[j], best);
-      for (size_t k = j + 1; k < m; ++k) solve_triple(pieces[i], pieces[j], pieces[k], best);
+      const bool ij = every_triple || may_share_basis(pieces[i], pieces[j]);
+      if (!ij) continue;
+      for (size_t k = j + 1; k < m; ++k)
+        if (every_triple || (may_share_basis(pieces[i], pieces[k]) && may_share_basis(pieces[j], pieces[k])))
+          solve_triple(pieces[i], pieces[j], pieces[k], best);
     }
 }
 
 std::vector<Piece> OffsetSolver::local_pieces(const Vec2& u) const {
   const int n = static_cast<int>(poly.size());
   std::vector<Piece> out;
+  out.reserve(3 * points.size());
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     const Vec2 x = points[i] - u;
     bool vertex = false;
@@ -209,7 +222,8 @@ std::vector<Piece> OffsetSolver::local_pieces(const Vec2& u) const {
 // subgradient of sd(q - u) in u is minus an outward direction at q - u): u is a minimiser.
 bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const {
   const int n = static_cast<int>(poly.size());
-  std::vector<double> angles;
+  thread_local std::vector<double> angles;  // kept between calls: no allocation per fit
+  angles.clear();
   if (contacts) contacts->clear();
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     const Vec2 x = points[i] - u;
@@ -242,17 +256,18 @@ bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<Feat
   return gap <= M_PI + 1e-9;
 }
 
-OffsetFit OffsetSolver::solve(const Vec2& start, const std::vector<Piece>* basis) const {
+OffsetFit OffsetSolver::solve(const Vec2& start, const Piece* basis, int basis_size) const {
   const double tau = 1e-10 * scale;
   Best best;
   best.u = start;
   best.f = objective(start, INFINITY);
   OffsetFit out;
+  out.contacts.reserve(4);
   bool done = false;
-  if (basis && (basis->size() == 2 || basis->size() == 3)) {
+  if (basis && (basis_size == 2 || basis_size == 3)) {
     Best b;
-    if (basis->size() == 3) solve_triple((*basis)[0], (*basis)[1], (*basis)[2], b);
-    else solve_pair((*basis)[0], (*basis)[1], b);
+    if (basis_size == 3) solve_triple(basis[0], basis[1], basis[2], b);
+    else solve_pair(basis[0], basis[1], b);
     if (b.f < INFINITY && optimal(b.u, b.f, tau, &out.contacts)) {
       out.s = b.f;
       out.u = b.u;
@@ -261,7 +276,7 @@ OffsetFit OffsetSolver::solve(const Vec2& start, const std::vector<Piece>* basis
   }
   for (int iter = 0; iter < 12 && !done; ++iter) {
     const double before = best.f;
-    search(local_pieces(best.u), best);
+    search(local_pieces(best.u), best, false);
     done = optimal(best.u, best.f, tau, &out.contacts);
     if (!done && !(best.f < before - 1e-15 * scale)) break;
   }
@@ -284,7 +299,7 @@ OffsetFit OffsetSolver::solve(const Vec2& start, const std::vector<Piece>* basis
     wide.erase(std::unique(wide.begin(), wide.end(), [](const Piece& a, const Piece& b) {
       return a.point == b.point && a.vertex == b.vertex && a.index == b.index;
     }), wide.end());
-    search(wide, best);
+    search(wide, best, true);
     done = optimal(best.u, best.f, tau, &out.contacts);
   }
   if (!done) {
@@ -292,7 +307,7 @@ OffsetFit OffsetSolver::solve(const Vec2& start, const std::vector<Piece>* basis
     std::vector<Piece> all;
     for (int i = 0; i < static_cast<int>(points.size()); ++i)
       for (int k = 0; k < static_cast<int>(poly.size()); ++k) all.push_back({i, false, k}), all.push_back({i, true, k});
-    search(all, best);
+    search(all, best, true);
     optimal(best.u, best.f, tau, &out.contacts);
     out.enumerated = true;
   }

@@ -124,6 +124,8 @@ class CompleteSlices {
   /// search starts at its minimiser); it receives this one's.
   double jam_margin(double theta, OffsetFit* fit = nullptr, FitHint* hint = nullptr) const;
   OffsetFit fit(double theta, const std::vector<int>& discs, const FitHint* hint = nullptr) const;
+  /// The same for `count` (1 to 3) discs `discs[0..count)`.
+  OffsetFit fit(double theta, const int* discs, int count, const FitHint* hint = nullptr) const;
   /// The first t in [0, length] with pair_margin(i, j, from + sigma t) = level, or infinity:
   /// in closed form, where the circle of R(-theta)(Q_i - Q_j) meets the offset boundary of P - P
   /// (lines of its edges, circles of its vertices). A touch counts as a crossing.
