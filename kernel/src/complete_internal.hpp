@@ -49,7 +49,10 @@ struct OffsetSolver {
   /// basis (may_share_basis).
   void search(const std::vector<Piece>& pieces, Best& best, bool every_triple) const;
   static bool may_share_basis(const Piece& a, const Piece& b);
-  std::vector<Piece> local_pieces(const Vec2& u) const;
+  /// Each point's pieces near u: those of its nearest feature (an edge's line and its ends'
+  /// circles; a vertex's circle and its edges' lines; inside, the three nearest lines), or, with
+  /// `neighbours`, those of the features next to it as well.
+  std::vector<Piece> local_pieces(const Vec2& u, bool neighbours) const;
   bool optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const;
   /// From `start`; `basis` (`basis_size` pieces; 2 or 3 are used), when given, is tried first
   /// (the previous fit's, in a walk).

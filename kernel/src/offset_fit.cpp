@@ -183,16 +183,30 @@ void OffsetSolver::search(const std::vector<Piece>& pieces, Best& best, bool eve
     }
 }
 
-std::vector<Piece> OffsetSolver::local_pieces(const Vec2& u) const {
+std::vector<Piece> OffsetSolver::local_pieces(const Vec2& u, bool neighbours) const {
   const int n = static_cast<int>(poly.size());
+  auto wrap = [n](int i) { return (i % n + n) % n; };
   std::vector<Piece> out;
-  out.reserve(3 * points.size());
+  out.reserve(5 * points.size());
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     const Vec2 x = points[i] - u;
     bool vertex = false;
     int idx = 0;
     const double d = sd(x, &vertex, &idx);
-    if (d <= 0) {  // inside: the three edges whose lines are nearest
+    if (neighbours) {
+      // The nearest feature's neighbourhood: a point near an edge's end, on either side of the
+      // boundary, may have its minimum on the next edge's line (inside, the kink at the vertex)
+      // or the vertex's circle (outside).
+      if (vertex) {
+        for (int o = -1; o <= 1; ++o) out.push_back({i, true, wrap(idx + o)});
+        out.push_back({i, false, wrap(idx - 1)});
+        out.push_back({i, false, idx});
+      } else {
+        for (int o = -1; o <= 1; ++o) out.push_back({i, false, wrap(idx + o)});
+        out.push_back({i, true, idx});
+        out.push_back({i, true, wrap(idx + 1)});
+      }
+    } else if (d <= 0) {  // inside: the three edges whose lines are nearest
       int top[3] = {-1, -1, -1};
       double val[3] = {-INFINITY, -INFINITY, -INFINITY};
       for (int e = 0; e < n; ++e) {
@@ -207,53 +221,85 @@ std::vector<Piece> OffsetSolver::local_pieces(const Vec2& u) const {
       for (int k = 0; k < 3 && k < n; ++k) out.push_back({i, false, top[k]});
     } else if (vertex) {  // vertex idx: its circle, the two edges meeting there
       out.push_back({i, true, idx});
-      out.push_back({i, false, (idx + n - 1) % n});
+      out.push_back({i, false, wrap(idx - 1)});
       out.push_back({i, false, idx});
     } else {  // edge idx: its line, its two ends
       out.push_back({i, false, idx});
       out.push_back({i, true, idx});
-      out.push_back({i, true, (idx + 1) % n});
+      out.push_back({i, true, wrap(idx + 1)});
     }
   }
   return out;
 }
 
-// 0 in the convex hull of the subgradients of the active points' signed distances at u (each
-// subgradient of sd(q - u) in u is minus an outward direction at q - u): u is a minimiser.
+// Optimality by a lower bound (a dual certificate): sd(x, P) = max over unit w of w.x - h_P(w)
+// (h_P the support function), so for directions w_k given to points i_k and weights lambda_k >= 0
+// summing to 1 with sum lambda_k w_k = 0,  max_i sd(q_i - u, P) >= sum lambda_k (w_k.(q_{i_k} - u)
+// - h_P(w_k)) for every u, and the right side does not depend on u. u is a minimiser when that
+// bound, evaluated, is within kOptimalityGap of f. The directions come from the active points (the
+// normals of lines within tau of their distance, the directions from vertices within tau), by
+// pairs (one direction and its exact opposite) and triples (barycentric weights). The bound is
+// checked by value, so a direction that is not quite a gradient costs a weaker bound, never a
+// false optimum. The test this replaces (the angular gap between those directions at most pi)
+// took a vertex's direction 2.3 degrees off the gradient of a point 5e-10 short of the vertex's
+// region and passed a pair solution 0.0127 above the minimum; and it failed at true minima where
+// a vertex's direction, from a distance of 1e-8, is only known to 1e-9 rad (test "regression:
+// offset fits with a point at a vertex ...").
 bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const {
+  constexpr double kOptimalityGap = 1e-12;  // relative to scale: the bound's own rounding is ~1e-16
+  constexpr double kResidual = 1e-12;       // |sum lambda_k w_k| left by rounding
   const int n = static_cast<int>(poly.size());
-  thread_local std::vector<double> angles;  // kept between calls: no allocation per fit
-  angles.clear();
+  struct Support {
+    int point;
+    Vec2 w;
+    double value;  // w.x - h_P(w)
+  };
+  thread_local std::vector<Support> sup;  // kept between calls: no allocation per fit
+  sup.clear();
   if (contacts) contacts->clear();
+  Vec2 x_of[3];
+  auto support_value = [&](int i, const Vec2& w) {
+    double h = -INFINITY;
+    for (const Vec2& v : poly) h = std::max(h, w.dot(v));
+    return w.dot(x_of[i]) - h;
+  };
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
-    const Vec2 x = points[i] - u;
+    const Vec2 x = x_of[i] = points[i] - u;
     bool vertex = false;
     int idx = 0;
     const double d = sd(x, &vertex, &idx);
     if (d < f - tau) continue;
-    if (d > 0) {
+    if (contacts) contacts->push_back({i, vertex, idx});
+    if (d > 0)
       for (int v = 0; v < n; ++v) {
         const Vec2 y = x - poly[v];
-        if (y.norm() <= d + tau) {
-          angles.push_back(std::atan2(y.y(), y.x()));
-          if (contacts && vertex && v == idx) contacts->push_back({i, true, v});
-        }
+        const double len = y.norm();
+        if (len <= d + tau && len > 0) sup.push_back({i, y / len, 0.0});
       }
-    }
-    for (int e = 0; e < n; ++e) {
-      const double line = normals[e].dot(x) - offsets[e];
-      const double t = (x - poly[e]).dot(poly[(e + 1) % n] - poly[e]) / (poly[(e + 1) % n] - poly[e]).squaredNorm();
-      if (line >= d - tau && (d <= 0 || (t >= -1e-12 && t <= 1 + 1e-12))) {
-        angles.push_back(std::atan2(normals[e].y(), normals[e].x()));
-        if (contacts && !vertex && e == idx) contacts->push_back({i, false, e});
-      }
-    }
+    for (int e = 0; e < n; ++e)
+      if (normals[e].dot(x) - offsets[e] >= d - tau) sup.push_back({i, normals[e], 0.0});
   }
-  if (angles.size() < 2) return false;
-  std::sort(angles.begin(), angles.end());
-  double gap = angles.front() + 2 * M_PI - angles.back();
-  for (size_t k = 1; k < angles.size(); ++k) gap = std::max(gap, angles[k] - angles[k - 1]);
-  return gap <= M_PI + 1e-9;
+  for (Support& k : sup) k.value = support_value(k.point, k.w);
+  const double need = f - kOptimalityGap * scale;
+  const size_t m = sup.size();
+  for (size_t a = 0; a < m; ++a)
+    for (size_t b = a + 1; b < m; ++b) {
+      const Support &A = sup[a], &B = sup[b];
+      if (A.w.dot(B.w) < -0.99) {  // nearly opposite: each direction with its exact opposite
+        if (0.5 * (A.value + support_value(B.point, -A.w)) >= need) return true;
+        if (0.5 * (support_value(A.point, -B.w) + B.value) >= need) return true;
+      }
+      for (size_t c = b + 1; c < m; ++c) {
+        const Support& C = sup[c];
+        const double la = cross(B.w, C.w), lb = cross(C.w, A.w), lc = cross(A.w, B.w);
+        const double sum = la + lb + lc;
+        if (sum == 0 || la / sum < 0 || lb / sum < 0 || lc / sum < 0) continue;
+        const double wa = la / sum, wb = lb / sum, wc = lc / sum;
+        if ((wa * A.w + wb * B.w + wc * C.w).norm() > kResidual) continue;
+        if (wa * A.value + wb * B.value + wc * C.value >= need) return true;
+      }
+    }
+  return false;
 }
 
 OffsetFit OffsetSolver::solve(const Vec2& start, const Piece* basis, int basis_size) const {
@@ -274,13 +320,21 @@ OffsetFit OffsetSolver::solve(const Vec2& start, const Piece* basis, int basis_s
       return out;
     }
   }
-  for (int iter = 0; iter < 12 && !done; ++iter) {
-    const double before = best.f;
-    search(local_pieces(best.u), best, false);
-    done = optimal(best.u, best.f, tau, &out.contacts);
-    if (!done && !(best.f < before - 1e-15 * scale)) break;
+  // Local search: the pieces of each point's nearest feature, then of its neighbourhood (a
+  // point near a vertex, with r = 0 at a jam, has its minimum on the next edge's line: before the
+  // second stage, such fits fell through to the wide search's ~4000 triples).
+  for (const bool neighbours : {false, true}) {
+    out.search = neighbours ? OffsetFit::Search::Neighbourhood : OffsetFit::Search::Local;
+    for (int iter = 0; iter < (neighbours ? 4 : 12) && !done; ++iter) {
+      const double before = best.f;
+      search(local_pieces(best.u, neighbours), best, false);
+      done = optimal(best.u, best.f, tau, &out.contacts);
+      if (!done && !(best.f < before - 1e-15 * scale)) break;
+    }
+    if (done) break;
   }
   if (!done) {
+    out.search = OffsetFit::Search::Wide;
     // Wider: every feature within two of the nearest, for each point.
     const int n = static_cast<int>(poly.size());
     std::vector<Piece> wide;
@@ -309,7 +363,7 @@ OffsetFit OffsetSolver::solve(const Vec2& start, const Piece* basis, int basis_s
       for (int k = 0; k < static_cast<int>(poly.size()); ++k) all.push_back({i, false, k}), all.push_back({i, true, k});
     search(all, best, true);
     optimal(best.u, best.f, tau, &out.contacts);
-    out.enumerated = true;
+    out.search = OffsetFit::Search::Every;
   }
   out.s = best.f;
   out.u = best.u;

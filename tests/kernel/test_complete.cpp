@@ -116,11 +116,93 @@ TEST_CASE("offset fit: the minimum of max_i sd(q_i - u, P) equals a brute-force 
       double at = -INFINITY;
       for (const Vec2& p : q) at = std::max(at, sd_direct(sl.polygon(), p - f.u));
       CHECK(at == Approx(f.s).margin(1e-12));
-      enumerated += f.enumerated;
+      enumerated += f.search == kernel::OffsetFit::Search::Every;
     }
   }
   // The local search is the common path; the full enumeration is the fallback.
   CHECK(enumerated < 30);
+}
+
+TEST_CASE("regression: offset fits with a point at a vertex (r = 0 jams) were off by 2e-9, or by 0.0127, or ran "
+          "every triple",
+          "[complete][regression]") {
+  // The optimality test took the direction from a vertex as a gradient wherever the point was
+  // within 1e-10 of the vertex's distance: a point 5e-10 short of the vertex's region, at distance
+  // 2.5e-8, got a direction 2.3 degrees off its gradient, and a pair solution 0.0127 above the
+  // minimum passed (the first case below). At true minima, the vertex's direction
+  // from 1e-8 away is known to 1e-9 rad only, and the angular test failed: such fits fell through
+  // every stage to all ~4000 triples (a pentagon plan with r = 0: 78% of its time). Jams (the
+  // first family) missed their minimum by 2e-9 in two of ~110 cases.
+  {
+    kernel::Scene s;
+    s.polygon = {Vec2(0.74046691386465902, 0.62686237592608118), Vec2(-0.35153518911447645, 1.0029352009463521),
+                 Vec2(-0.74202796325758325, -0.49098402692977045), Vec2(0.35309623850740063, -1.1388135499426626)};
+    s.object_pose = {0, 0, 0};
+    const Vec2 c = kernel::CompleteSlices(s).centroid();
+    s.discs = {Vec2(0.28059169974985837, 0.83258133862861006) + c, Vec2(-1.0377114438914445, 0.34288808440863783) + c,
+               Vec2(0.037384993287960411, -0.27598018258472667) + c};
+    const kernel::CompleteSlices at(s);
+    kernel::OffsetFit f;
+    at.jam_margin(0.0, &f);
+    std::vector<Vec2> local(at.discs().begin(), at.discs().end());
+    const double brute = brute_offset_fit(at.polygon(), local, 3.0);
+    CHECK(brute == Approx(-0.0126993).margin(1e-6));
+    CHECK(f.s == Approx(brute).margin(1e-10));
+  }
+  std::mt19937 rng(20261220);
+  std::uniform_real_distribution<double> U(0, 1);
+  for (const bool jam : {true, false}) {
+    INFO((jam ? "jams" : "boundary points"));
+    int past_local = 0, trials = 0;
+    for (int trial = 0; trial < 120; ++trial) {
+      INFO("trial " << trial);
+      kernel::Scene s;
+      s.polygon = random_polygon(rng, 4 + trial % 6);
+      s.object_pose = {0, 0, 0};
+      const kernel::CompleteSlices sl(s);
+      const std::vector<Vec2>& P = sl.polygon();
+      const int n = static_cast<int>(P.size());
+      // Three boundary points, the first at a vertex v, the others on two edges, each moved by
+      // ~1e-7. Jams: edges whose normals positively span the plane with the bisector g of v's
+      // normal cone (the minimum is then 0 at u0, within the moves); else a third of the way
+      // around each.
+      const Vec2 u0(U(rng) - 0.5, U(rng) - 0.5);
+      const int v = trial % n;
+      auto normal = [&](int e) {
+        const Vec2 t = (P[(e + 1) % n] - P[e]).normalized();
+        return Vec2(t.y(), -t.x());
+      };
+      const Vec2 g = (normal((v + n - 1) % n) + normal(v)).normalized();
+      auto cross2 = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
+      int e1 = (v + n / 3) % n, e2 = (v + 2 * n / 3 + (n % 3 ? 1 : 0)) % n;
+      if (jam) {
+        e1 = -1;
+        for (int a = 0; a < n && e1 < 0; ++a)
+          for (int b = 0; b < n; ++b)
+            if (cross2(normal(a), -g) > 0.1 && cross2(-g, normal(b)) > 0.1 && normal(a).dot(-g) > 0 &&
+                normal(b).dot(-g) > 0) {
+              e1 = a, e2 = b;
+              break;
+            }
+        if (e1 < 0) continue;
+      }
+      std::vector<Vec2> q{P[v]};
+      for (int e : {e1, e2}) q.push_back(P[e] + (0.2 + 0.6 * U(rng)) * (P[(e + 1) % n] - P[e]));
+      for (Vec2& p : q) p += u0 + 1e-7 * Vec2(U(rng) - 0.5, U(rng) - 0.5);
+      for (int i = 0; i < 3; ++i) s.discs[i] = q[i] + sl.centroid();  // theta = 0: the slices' frame, moved
+      const kernel::CompleteSlices at(s);
+      kernel::OffsetFit f;
+      at.jam_margin(0.0, &f);
+      std::vector<Vec2> local(at.discs().begin(), at.discs().end());
+      const double brute = brute_offset_fit(at.polygon(), local, 3.0);
+      if (jam) CHECK(std::abs(f.s) < 1e-6);
+      CHECK(f.s == Approx(brute).margin(1e-10));
+      ++trials;
+      past_local += f.search == kernel::OffsetFit::Search::Wide || f.search == kernel::OffsetFit::Search::Every;
+    }
+    CHECK(trials > 100);
+    CHECK(past_local == 0);
+  }
 }
 
 TEST_CASE("complete test: agrees with flood fills of free cells on random scenes", "[complete][oracle]") {

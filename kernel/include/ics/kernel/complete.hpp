@@ -25,10 +25,14 @@ struct FeatureContact {
 /// triple intersection of the C-obstacles is non-empty iff s < r. Two points: the pair's
 /// C-obstacles meet iff s < r.
 struct OffsetFit {
+  /// Which stage of the search found a minimum that passed the optimality check (each stage runs
+  /// only when the ones before it failed): the previous fit's basis, the pieces of each point's
+  /// nearest feature, of its neighbourhood, of every feature within two of the nearest, of all.
+  enum class Search { Basis, Local, Neighbourhood, Wide, Every };
   double s = 0.0;
   Vec2 u = Vec2::Zero();                ///< a minimiser (the translation, object frame)
   std::vector<FeatureContact> contacts;  ///< the features of the basis at the minimum
-  bool enumerated = false;               ///< the local search failed its optimality check
+  Search search = Search::Basis;
 };
 
 /// Where a walk in theta was: the last minimiser (a translation, world frame of the slices)
