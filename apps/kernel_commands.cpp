@@ -238,6 +238,9 @@ int run_maxics(const std::string& path, int disc, const std::string& dir_text, b
   // Computed in the object's frame (translation and a power-of-two scale: exact), reported in
   // the scene's units.
   k::MaxIcsResult r = checked_max_ics(local, disc, dir, tol);
+  // A start whose contact normals miss each other is a loose cage, not an immobilizing grasp (as
+  // `ics plan` requires): said, so that the figure is not read as the paper's MaxICS of a grasp.
+  const bool loose = r.start_gap > tol * k::diameter(local.polygon);
   r.max_ics *= scale;
   r.event.delta *= scale;
   r.start_gap *= scale;
@@ -257,6 +260,10 @@ int run_maxics(const std::string& path, int disc, const std::string& dir_text, b
     if (r.snapped_start)
       std::printf("note: the discs overlap the object by %.3g (within tolerance): treated as immobilizing\n",
                   -r.start_gap);
+    if (loose)
+      std::printf("note: the start is not an immobilizing grasp (its contact normals miss by %.6g): MaxICS from "
+                  "this loose cage; `ics grasp` finds immobilizing ones\n",
+                  r.start_gap);
   }
   return 0;
 }
@@ -299,6 +306,10 @@ int run_complete_maxics(const std::string& path, int disc, const std::string& di
     if (ics.status == k::MaxIcsStatus::Ok)
       std::printf("the paper's criterion: %.12g (%+.2f%%)\n", ics.max_ics * scale,
                   100.0 * (r.max_ics / ics.max_ics - 1));
+    if (ics.status == k::MaxIcsStatus::Ok && ics.start_gap > tol * k::diameter(local.polygon))
+      std::printf("note: the start is not an immobilizing grasp (its contact normals miss by %.6g): MaxICS from "
+                  "this loose cage; `ics grasp` finds immobilizing ones\n",
+                  ics.start_gap * scale);
   }
   return 0;
 }

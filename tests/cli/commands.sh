@@ -11,6 +11,13 @@ ok '[[ "$out" == *"\"event\""* ]]'
 out=$("$ics" maxics "$data/paper-triangle-grasp-r0.05.json" --disc 1 --dir "0.866,0.5")
 ok '[[ "$out" == "MaxICS = 0.38613"* ]]'
 ok '"$ics" maxics "$data/pentagon-loose.json" --disc 1 --dir 1,0 > /dev/null'
+# A loose cage (contact normals that miss each other) is said to be one; an immobilizing grasp is not.
+out=$("$ics" maxics "$data/pentagon-loose.json" --disc 1 --dir 1,0)
+ok '[[ "$out" == *"not an immobilizing grasp (its contact normals miss by 0.00177"* ]]'
+out=$("$ics" maxics "$data/pentagon-loose.json" --disc 1 --dir 1,0 --criterion complete)
+ok '[[ "$out" == *"not an immobilizing grasp"* ]]'
+out=$("$ics" maxics "$data/paper-triangle-grasp-r0.05.json" --disc 1 --dir "0.866,0.5")
+ok '[[ "$out" != *"not an immobilizing grasp"* ]]'
 ok '"$ics" curves "$data/paper-triangle.json" --disc 0 --dir 0,-1 --svg "$tmp/c.svg" > /dev/null && grep -q "<svg" "$tmp/c.svg"'
 ok '"$ics" show "$data/pentagon-loose.json" --svg "$tmp/s.svg" > /dev/null && grep -q "<polygon" "$tmp/s.svg"'
 ok '"$ics" demo --out "$tmp/demo" > /dev/null && [ -s "$tmp/demo/curves.svg" ]'
