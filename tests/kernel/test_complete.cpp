@@ -103,6 +103,12 @@ TEST_CASE("offset fit: the minimum of max_i sd(q_i - u, P) equals a brute-force 
     s.polygon = random_polygon(rng, 3 + trial % 8);
     s.object_pose = {0, 0, 0};
     for (auto& q : s.discs) q = Vec2(U(rng), U(rng));
+    // Scales 1e-3 and 1e3 and an offset of 1e6 on some trials: the fit works about the vertex
+    // mean, its tolerances relative to the diameter.
+    const double scale = trial % 5 == 3 ? 1e-3 : trial % 5 == 4 ? 1e3 : 1.0;
+    const Vec2 offset = trial % 7 == 6 ? Vec2(1e6, -1e6) : Vec2::Zero();
+    for (auto& v : s.polygon) v = scale * v + offset;
+    for (auto& q : s.discs) q = scale * q + offset;
     const kernel::CompleteSlices sl(s);
     const double theta = 0.37 * trial;
     for (int m = 2; m <= 3; ++m) {
@@ -110,12 +116,12 @@ TEST_CASE("offset fit: the minimum of max_i sd(q_i - u, P) equals a brute-force 
       const kernel::OffsetFit f = sl.fit(theta, which);
       std::vector<Vec2> q;
       for (int i : which) q.push_back(kernel::rotate(-theta, sl.discs()[i]));
-      const double brute = brute_offset_fit(sl.polygon(), q, 6.0);
-      CHECK(f.s == Approx(brute).margin(1e-7));
+      const double brute = brute_offset_fit(sl.polygon(), q, 6.0 * scale);
+      CHECK(f.s == Approx(brute).margin(1e-10 * scale));
       // The minimiser attains the value.
       double at = -INFINITY;
       for (const Vec2& p : q) at = std::max(at, sd_direct(sl.polygon(), p - f.u));
-      CHECK(at == Approx(f.s).margin(1e-12));
+      CHECK(at == Approx(f.s).margin(1e-12 * scale));
       enumerated += f.search == kernel::OffsetFit::Search::Every;
     }
   }
