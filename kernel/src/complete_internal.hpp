@@ -15,9 +15,10 @@ struct Piece {
   int index;
 };
 
-/// min over u of max_i sd(q_i - u, P) by bases of at most three pieces: a local search from
-/// the features nearest to the current minimiser, an optimality check (0 in the hull of the
-/// active subgradients), and every triple of pieces when that check fails.
+/// min over u of max_i sd(q_i - u, P) by bases of at most three pieces: the previous basis, local
+/// searches from the features nearest to the current minimiser and from their neighbours, wider
+/// ones, and every triple of pieces; each stage's best point is accepted when a dual lower bound
+/// (`optimal`) is within 1e-12 of the scale of its value.
 struct OffsetSolver {
   /// At most three points, held in place (the fit runs millions of times in a walk).
   struct Points {
@@ -53,6 +54,8 @@ struct OffsetSolver {
   /// circles; a vertex's circle and its edges' lines; inside, the three nearest lines), or, with
   /// `neighbours`, those of the features next to it as well.
   std::vector<Piece> local_pieces(const Vec2& u, bool neighbours) const;
+  /// u (value f) is a minimiser: a dual lower bound from the directions of the points within
+  /// `tau` of f is within 1e-12 scale of f. `contacts` receives those points' nearest features.
   bool optimal(const Vec2& u, double f, double tau, std::vector<FeatureContact>* contacts) const;
   /// From `start`; `basis` (`basis_size` pieces; 2 or 3 are used), when given, is tried first
   /// (the previous fit's, in a walk).
