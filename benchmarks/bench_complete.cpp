@@ -122,3 +122,23 @@ static void BM_EscapePath(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(escape_path(pool[i++ % pool.size()]).path.size());
 }
 BENCHMARK(BM_EscapePath)->Unit(benchmark::kMillisecond);
+
+/// One jam margin (the offset fit of the three discs) on the loosened grasps, at orientations
+/// 1e-3 rad apart: cold (no hint: the local searches from the discs' mean) and warm (the previous
+/// orientation's basis, as the walks and golden sections do).
+static void BM_JamMarginFit(benchmark::State& state) {
+  const bool warm = state.range(0) == 1;
+  const auto& pool = loosened();
+  std::vector<CompleteSlices> slices;
+  for (const Scene& s : pool) slices.emplace_back(s);
+  size_t i = 0;
+  int step = 0;
+  FitHint hint;
+  for (auto _ : state) {
+    const CompleteSlices& sl = slices[i % slices.size()];
+    const double theta = pool[i % pool.size()].object_pose.theta + 1e-3 * step;
+    benchmark::DoNotOptimize(sl.jam_margin(theta, nullptr, warm ? &hint : nullptr));
+    if (++step == 200) step = 0, ++i, hint = FitHint{};  // the next grasp starts cold
+  }
+}
+BENCHMARK(BM_JamMarginFit)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
