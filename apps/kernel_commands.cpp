@@ -210,7 +210,13 @@ int run_exact_complete_maxics(const std::string& path, int disc, const std::stri
   const bool width = std::isfinite(r.width);
   char wbuf[120] = "";
   if (width) std::snprintf(wbuf, sizeof wbuf, ", their distance reaching the object's width plus 2r (%.17g)", r.width);
-  const std::string words = squeeze ? "the hole shrinks to nothing: the object is squeezed"
+  const bool located = squeeze && r.squeeze_edges.size() == 3;
+  std::string edges_text;
+  if (located)
+    edges_text = " (discs 0, 1, 2 against edges " + std::to_string(r.squeeze_edges[0]) + ", " +
+                 std::to_string(r.squeeze_edges[1]) + ", " + std::to_string(r.squeeze_edges[2]) +
+                 " of the object: the triangle of their contact lines closes, a root of a quadratic)";
+  const std::string words = squeeze ? "the hole shrinks to nothing: the object is squeezed" + edges_text
                                     : "the object passes between discs " + std::to_string(r.i) + " and " +
                                           std::to_string(r.j) + wbuf;
   if (as_json) {
@@ -220,7 +226,12 @@ int run_exact_complete_maxics(const std::string& path, int disc, const std::stri
     j["event"] = {{"kind", r.event}, {"description", words}};
     if (!squeeze) j["event"]["pair"] = {r.i, r.j};
     if (width) j["event"]["width"] = r.width;
+    if (located) j["event"]["edges"] = r.squeeze_edges;
     print_json(j);
+  } else if (located) {
+    std::printf("MaxICS = %s (complete criterion, exact: the root of a quadratic where the object's hole closes, "
+                "in [%s, %s]; caged up to it, no room left at it)\nevent: %s\n",
+                r.value.c_str(), r.lo.c_str(), r.hi.c_str(), words.c_str());
   } else {
     std::printf("MaxICS = %s (complete criterion, rigorous bracket [%s, %s]: a certified move to the lower end, a "
                 "proven %s below the upper)\nevent: %s\n",

@@ -369,6 +369,62 @@ bool Checker<NT>::pair_apart_edge(int i, int j, const Orientation& e, const Moti
   return apart_along<NT>(diff_, two_r_, x, {b[1] - a[1], a[0] - b[0]});  // the edge's exact outward normal
 }
 
+namespace {
+Iv hull(const Iv& a, const Iv& b) { return Iv(std::min(a.inf(), b.inf()), std::max(a.sup(), b.sup())); }
+Mpfi hull(const Mpfi& a, const Mpfi& b) { return Mpfi::hull(a, b); }
+}  // namespace
+
+template <class NT>
+bool Checker<NT>::triangle_hole(const Box& box, const Motion& m, const std::array<int, 3>& edges) const {
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  // (cos, sin) of the box's orientations: in the hull of the arc's triangle (dependency lost: an
+  // enclosure, the box is small).
+  V2<NT> rot = es[0];
+  for (const V2<NT>& e : es) rot = {hull(rot[0], e[0]), hull(rot[1], e[1])};
+  const MotionNT<NT> mn(m);
+  const NT s = box.s0 == box.s1 ? dnum<NT>(box.s0) : hull(dnum<NT>(box.s0), dnum<NT>(box.s1));
+  const size_t n = poly_.size();
+  std::array<V2<NT>, 3> z, nrm, dir, start;
+  std::array<NT, 3> b, len2;
+  for (int i = 0; i < 3; ++i) {
+    V2<NT> q = mn.q[i];
+    if (i == mn.k) q = {q[0] + s * mn.d[0], q[1] + s * mn.d[1]};
+    z[i] = unrotate(rot, q);  // disc i in the object's frame, before the object's translation u
+    start[i] = poly_[edges[i]];
+    dir[i] = vsub(poly_[(edges[i] + 1) % n], start[i]);
+    nrm[i] = {dir[i][1], -dir[i][0]};
+    len2[i] = dir[i][0] * dir[i][0] + dir[i][1] * dir[i][1];
+    b[i] = nrm[i][0] * (z[i][0] - start[i][0]) + nrm[i][1] * (z[i][1] - start[i][1]);
+    if (!r_zero_) b[i] = b[i] - r_ * root(len2[i]);
+  }
+  // y's foot on edge i lies strictly inside the edge.
+  auto foot_inside = [&](int i, const V2<NT>& y) {
+    const NT t = dir[i][0] * (y[0] - start[i][0]) + dir[i][1] * (y[1] - start[i][1]);
+    return pos(t) && pos(len2[i] - t);
+  };
+  for (const auto& pr : kPairs) {
+    const int i = pr[0], j = pr[1], o = 3 - i - j;
+    const NT det = cross(nrm[i], nrm[j]);
+    if (!pos(det) && !pos(-det)) return false;
+    // The corner p_ij: N_i . p = b_i, N_j . p = b_j.
+    const V2<NT> p{(b[i] * nrm[j][1] - b[j] * nrm[i][1]) / det, (nrm[i][0] * b[j] - nrm[j][0] * b[i]) / det};
+    if (!foot_inside(i, vsub(z[i], p)) || !foot_inside(j, vsub(z[j], p))) return false;
+    const V2<NT> y = vsub(z[o], p);
+    if (!foot_inside(o, y)) return false;
+    // Where p_ij is on the inner side of disc o's line (the triangle empty), disc o is within r of
+    // its edge: outside the edge's line and over the edge (r > 0), or inside the polygon.
+    if (!r_zero_ && pos(nrm[o][0] * (y[0] - start[o][0]) + nrm[o][1] * (y[1] - start[o][1]))) continue;
+    for (size_t f = 0; f < n; ++f) {
+      if (static_cast<int>(f) == edges[o]) continue;
+      const V2<NT>& a = poly_[f];
+      const V2<NT>& c = poly_[(f + 1) % n];
+      if (!pos(cross<NT>({c[0] - a[0], c[1] - a[1]}, {y[0] - a[0], y[1] - a[1]}))) return false;
+    }
+  }
+  return true;
+}
+
 template class Checker<Iv>;
 template class Checker<Mpfi>;
 

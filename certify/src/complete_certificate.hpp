@@ -95,6 +95,17 @@ class Checker {
   /// width_sign >= 0 at the box's ends in s (|Q_i - Q_j|^2 is convex in s), the pair meets on the
   /// box however small its margin: a pair about to part across the width of P (section 8).
   bool in_edge_cone(int i, int j, const Box& box, const Motion& m, int edge) const;
+  /// The slice's hole is the triangle of three edge contacts (disc i against edge edges[i] of P:
+  /// the structure of a squeeze, section 9 of docs/math.md), at every orientation and s of the
+  /// box: with u the object's translation in its own frame, the contact lines are
+  /// N_i . u = b_i = N_i . R(-theta) Q_i - h_i - r |N_i| (N_i the edge's outward normal, h_i its
+  /// support). Proven: at each corner p_ij of the triangle the feet of discs i and j on their
+  /// edges lie strictly inside them, and the third disc k's foot on its edge too, with disc k
+  /// strictly outside its edge's line (r > 0) or strictly inside the polygon's other edges. Then,
+  /// the three normals spanning the plane positively, the open triangle is free and enclosed by the
+  /// three C-obstacles (a hole) when it is not empty, and its corners lie in all three when it is
+  /// (a jam).
+  bool triangle_hole(const Box& box, const Motion& m, const std::array<int, 3>& edges) const;
   /// pair_apart with n the exact outward normal of edge e of P - P (a double n loses, to first
   /// order in its rounding, more than a pair 1e-20 apart has).
   bool pair_apart_edge(int i, int j, const Orientation& e, const Motion& m, double s, int edge) const;

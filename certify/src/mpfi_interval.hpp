@@ -28,6 +28,8 @@ class Mpfi {
   static Mpfi sqrt(const Mpfi& a) { Mpfi r; mpfi_sqrt(r.v_->v, a.v_->v); return r; }
   static Mpfi cos(const Mpfi& a) { Mpfi r; mpfi_cos(r.v_->v, a.v_->v); return r; }
   static Mpfi sin(const Mpfi& a) { Mpfi r; mpfi_sin(r.v_->v, a.v_->v); return r; }
+  /// The smallest interval holding both.
+  static Mpfi hull(const Mpfi& a, const Mpfi& b) { Mpfi r; mpfi_union(r.v_->v, a.v_->v, b.v_->v); return r; }
   static Mpfi min(const Mpfi& a, const Mpfi& b) {
     Mpfi r;  // [min of lower ends, min of upper ends]
     mpfr_t lo, hi, x;

@@ -857,6 +857,10 @@ TEST_CASE("regression: a release that frees the object's turning before a pair o
   check_proven_escape_in_last_step(plan);
 }
 
+namespace {
+mpq_class gmp_rational(const std::string& text);
+}  // namespace
+
 TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the paper's exact immobilization",
           "[certify][complete][oracle]") {
   // The pentagon plan's fourth move (rotate: close disc 0) from where the first three leave the
@@ -877,15 +881,19 @@ TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the pap
   std::snprintf(bx, sizeof bx, "%.17g", to[0].value - from[0].value);
   std::snprintf(by, sizeof by, "%.17g", to[1].value - from[1].value);
   const io::Number dx{bx, std::stod(bx)}, dy{by, std::stod(by)};
-  const certify::ExactMaxIcs paper = certify::exact_max_ics(scene, 0, dx, dy, 20);
+  const certify::ExactMaxIcs paper = certify::exact_max_ics(scene, 0, dx, dy, 30);
   CHECK(paper.event == "immobilized");
-  const certify::ExactMaxIcs complete = certify::exact_complete_max_ics(scene, 0, dx, dy);
+  const certify::ExactMaxIcs complete = certify::exact_complete_max_ics(scene, 0, dx, dy, 30);
   CHECK(complete.event == "squeeze");
-  const double lo = std::stod(complete.lo), hi = std::stod(complete.hi), exact = std::stod(paper.value);
-  INFO("complete [" << complete.lo << ", " << complete.hi << "], paper " << paper.value);
-  CHECK(lo <= exact);
-  CHECK(exact <= hi);
-  CHECK((hi - lo) / hi < 2e-3);
+  INFO("complete " << complete.value << " in [" << complete.lo << ", " << complete.hi << "], paper " << paper.value
+                    << " in [" << paper.lo << ", " << paper.hi << "]");
+  // The hole is the triangle of three edge contacts: the squeeze is located exactly (a root of a
+  // quadratic), and agrees with the paper's immobilization (a root of another polynomial, isolated
+  // by Sturm sequences) to every digit both give.
+  CHECK(complete.squeeze_edges.size() == 3);
+  CHECK(complete.value == paper.value);
+  CHECK(gmp_rational(complete.lo) <= gmp_rational(paper.hi));
+  CHECK(gmp_rational(paper.lo) <= gmp_rational(complete.hi));
 }
 
 namespace {

@@ -152,6 +152,9 @@ struct ExactMaxIcs {
   /// The complete criterion's width event: the object's width (plus 2r) the pair's distance
   /// reaches (NaN otherwise).
   double width = std::numeric_limits<double>::quiet_NaN();
+  /// A squeeze located exactly (the hole is the triangle of three edge contacts, its end a root of
+  /// a quadratic in s): the edge of P each disc touches where the hole vanishes; empty otherwise.
+  std::vector<int> squeeze_edges;
   /// Filter: the interval filter isolated the event and MPFI refined it (every sign an interval
   /// excluding zero); Exact: Sturm sequences over exact numbers (whenever the filter cannot).
   DecidedBy decided_by = DecidedBy::Exact;

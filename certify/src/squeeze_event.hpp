@@ -1,0 +1,31 @@
+// The exact squeeze of a hole bounded by three edge contacts: the triangle of the three contact
+// lines shrinks to a point where |(alpha(s), beta(s))| = K, a root of a quadratic in s.
+#pragma once
+
+#include <array>
+#include <optional>
+
+#include "complete_prover.hpp"
+
+namespace ics::certify::complete {
+
+/// A squeeze located exactly: the motion's s where the object's part vanishes, enclosed.
+struct ExactSqueeze {
+  Mpfi s;                              ///< the root, enclosed at 256 bits (an algebraic number)
+  std::array<int, 3> edges{-1, -1, -1};  ///< the edge of P each disc touches where the hole vanishes
+  double theta = 0;                    ///< the orientation where it vanishes (floating point, for people)
+};
+
+/// From where the certified proof of a move stopped (s0: the object's part is in `slab` and not
+/// empty there), locates the squeeze exactly when the part is the triangle of three edge contacts
+/// (the edges the offset fit names at s0) and it closes before the move's end: with s1 just past
+/// the root of the triangle's quadratic, proves (Q1) the slab's ends jammed and its pairs meeting
+/// on [s0, s1], that on [s0, s1] the slab's free set is that triangle family
+/// (Checker::triangle_hole on an arc N around the vanishing orientation, the jam on the rest of the
+/// slab), and that the orientation where the triangle is largest stays inside N; the quadratic is
+/// positive at s0 and negative at s1 (exact). Then the part is not empty before the root and empty
+/// at it: the root is where the cage ends. Nothing when a step cannot be proven (a vertex
+/// contact, the normals not spanning the plane, the structure failing on every N tried).
+std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness);
+
+}  // namespace ics::certify::complete
