@@ -26,7 +26,7 @@ ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp planner/test_
   planner/test_plan_check.cpp)
 target_link_libraries(test_planner PRIVATE ics::planner)
 ics_test(test_certify certify/test_certify.cpp certify/test_soundness.cpp certify/test_plan_family.cpp
-  certify/test_complete_certify.cpp certify/test_squeeze_check.cpp)
+  certify/test_complete_certify.cpp certify/test_squeeze_check.cpp certify/test_squeeze_event.cpp)
 target_link_libraries(test_certify PRIVATE ics::planner ics::certify gmpxx gmp)  # GMP: the tests' own exact arithmetic
 target_compile_definitions(test_certify PRIVATE ICS_TEST_CASES="${CMAKE_CURRENT_SOURCE_DIR}/certify/cases")
 ics_test(test_pipeline pipeline/test_certified_plan.cpp)

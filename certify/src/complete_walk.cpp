@@ -488,12 +488,35 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
       const double mid = slab->mid;
       std::string note;
       bool touches = false;
-      const bool ok = done.empty() && immobilizing_start
-                          ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note, &touches)
-                          : prove_step(pr, m, *slab, witness, &s_fail, 0, &touches);
+      bool ok = done.empty() && immobilizing_start
+                    ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note, &touches)
+                    : prove_step(pr, m, *slab, witness, &s_fail, 0, &touches);
+      // Where the proof stopped with the object's part the triangle of three edge contacts, which
+      // stays non-empty to the end of the move (exact, squeeze_event.hpp): a closing move that
+      // stops just short of the squeeze, which no box of (theta, s) can show.
+      const bool chained = !(done.empty() && immobilizing_start);
+      std::optional<double> triangle_from;  // where the triangle's proof took over
+      if (!ok && chained)
+        if (const std::optional<TriangleLasts> lasts = triangle_lasts(pr, m, *slab, s_fail, witness)) {
+          ok = true;
+          triangle_from = s_fail;
+          witness = lasts->theta;
+          char buf[240];
+          std::snprintf(buf, sizeof buf,
+                        "step %zu: from s = %.9g on the object's hole is the triangle of the discs' contacts with "
+                        "edges %d, %d, %d of the object, proven not empty to the step's end (exact)",
+                        i, s_fail, lasts->edges[0], lasts->edges[1], lasts->edges[2]);
+          note += (note.empty() ? "" : "; ") + std::string(buf);
+        }
       if (!note.empty()) rep.note += (rep.note.empty() ? "" : "; ") + note;
+      // Past where the triangle's proof took over, the slab's free set is that one triangle
+      // (proven): the floating-point walk of the parts, which cannot resolve a hole about to
+      // close, runs up to there, and starts again from the hole at the step's end.
       const SqueezeCheck squeeze =
-          ok ? check_reachable_parts(pr.scene_at(m, 0), pr.scene_at(m, 1), m.k, witness, reach) : SqueezeCheck{};
+          ok ? check_reachable_parts(pr.scene_at(m, 0), pr.scene_at(m, triangle_from.value_or(1.0)), m.k, witness,
+                                     reach)
+             : SqueezeCheck{};
+      if (ok && triangle_from && reach) reach = start_reach(k::hole_interval(pr.scene_at(m, 1), witness), witness);
       if (squeeze.squeezed) {
         // The proof holds for the part it followed; the object may be in the other.
         Witness w = unproven("", squeeze.s);
@@ -518,7 +541,25 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
         std::optional<Witness> w;
         // Where the kernel's walk of every reachable part sees the cage break (a proposal).
         const std::optional<double> s_break = kernel_break(pr.scene_at(m, 0), pr.scene_at(m, 1), m.k, reach);
-        if (done.empty()) {
+        // The object's part the triangle of three edge contacts from where the proof stopped on,
+        // closing before the step's end: a squeeze located exactly (squeeze_event.hpp).
+        if (const std::optional<ExactSqueeze> ex =
+                chained ? exact_squeeze(pr, m, *slab, s_fail, witness) : std::optional<ExactSqueeze>()) {
+          w = Witness{};
+          w->kind = "squeeze";
+          w->s = ex->s.mid();
+          w->theta = ex->theta;
+          Mpfi::precision() = 256;
+          const std::string lo = exact::decimal_down(ex->s.lower_q(), 20), hi = exact::decimal_up(ex->s.upper_q(), 20);
+          Mpfi::precision() = 64;
+          w->note = "from s = " + shortest(s_fail) + " (where the proof stopped) the part of the object's hole it " +
+                    "followed is the triangle of the discs' contacts with edges " + std::to_string(ex->edges[0]) +
+                    ", " + std::to_string(ex->edges[1]) + ", " + std::to_string(ex->edges[2]) +
+                    " of the object (proven), which closes at s in [" + lo + ", " + hi +
+                    "] (a root of a quadratic, exact): no room is left for the object there";
+          const k::Scene world = pr.world_scene_at(m, w->s);
+          w->disc_x = world.discs[m.k].x(), w->disc_y = world.discs[m.k].y();
+        } else if (done.empty()) {
           const k::Pose p0 = start_scene.object_pose;
           w = refute(pr, m, theta0, s_fail, &p0, options.escape_paths, [&](double s_star) -> std::optional<std::string> {
             const std::optional<double> s_from = start_hole(pr, m, pose, theta0, s_star);

@@ -31,20 +31,39 @@ QPoint exact_unit(const Orientation& o) {
   }
 }
 
-/// MPFI at 256 bits while in scope (the checkers' boxes run at their own precisions inside).
+/// MPFI at 256 bits while in scope; the checkers' boxes, inside, choose their own (Precision64).
 struct Precision256 {
   Precision256() { Mpfi::precision() = 256; }
   ~Precision256() { Mpfi::precision() = 64; }
 };
+struct Precision64 {
+  Precision64() { Mpfi::precision() = 64; }
+  ~Precision64() { Mpfi::precision() = 256; }
+};
 
-}  // namespace
+/// The triangle of three edge contacts along a motion: (alpha, beta)(s) = w0 + s w1 exactly, K
+/// enclosed; quad(s) = |w(s)|^2 - K^2 = A s^2 + B s + C, positive where the triangle is not empty.
+struct Triangle {
+  std::array<int, 3> edges{-1, -1, -1};
+  Q a0, b0, a1, b1;
+  Mpfi K;
+  QPoint w_at(const Q& s) const { return {a0 + s * a1, b0 + s * b1}; }
+  Mpfi quad(const Q& s) const {
+    const QPoint w = w_at(s);
+    return Mpfi(qdot(w, w)) - K * K;
+  }
+  Q A() const { return a1 * a1 + b1 * b1; }
+  Q B() const { return Q(2) * (a0 * a1 + b0 * b1); }
+  Mpfi C() const { return Mpfi(a0 * a0 + b0 * b0) - K * K; }
+};
 
-std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness) {
+/// The triangle the object's part is at s0 (where the proof stopped), when the offset fit at the
+/// part's deepest point names three edges whose normals span the plane positively, K > 0 and the
+/// triangle is not empty at s0 (exact). At 256 bits (Precision256 in the caller).
+std::optional<Triangle> triangle_at(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness) {
   if (m.k < 0 || !(s0 < 1) || slab.whole) return std::nullopt;
-  pr.new_budget();
   const Body& body = pr.body();
   const size_t n = body.polygon.size();
-
   // The edges: each disc's nearest feature at the offset fit of the hole's deepest point at s0
   // (floating point: a proposal; what follows proves the structure or fails).
   const k::Scene sc0 = pr.scene_at(m, s0);
@@ -52,109 +71,131 @@ std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Sla
   const k::CompleteSlices sl(sc0);
   k::OffsetFit fit;
   sl.jam_margin(th0, &fit);
-  ExactSqueeze out;
+  Triangle t;
   for (int i = 0; i < 3; ++i) {
     bool vertex = false;
     int index = 0;
     k::signed_distance_feature(sl.polygon(), k::rotate(-th0, sl.discs()[i]) - fit.u, &vertex, &index);
     if (vertex) return std::nullopt;  // a vertex contact: an arc of the C-obstacle, not built
-    out.edges[i] = index;
+    t.edges[i] = index;
   }
-
   // Exact data: outward normals N_i (not normalised), supports h_i, the weights c_i.
   std::array<QPoint, 3> N;
   std::array<Q, 3> h, len2, c;
   for (int i = 0; i < 3; ++i) {
-    const QPoint& a = body.polygon[out.edges[i]];
-    const QPoint& b = body.polygon[(out.edges[i] + 1) % n];
+    const QPoint& a = body.polygon[t.edges[i]];
+    const QPoint& b = body.polygon[(t.edges[i] + 1) % n];
     N[i] = {b[1] - a[1], a[0] - b[0]};
     h[i] = qdot(N[i], a);
     len2[i] = qdot(N[i], N[i]);
   }
   for (int i = 0; i < 3; ++i) c[i] = qcross(N[(i + 1) % 3], N[(i + 2) % 3]);
-  const int sg = c[0] > Q(0) ? 1 : c[0] < Q(0) ? -1 : 0;
+  auto sign = [](const Q& x) { return x > Q(0) ? 1 : x < Q(0) ? -1 : 0; };
+  const int sg = sign(c[0]);
   for (int i = 0; i < 3; ++i)
-    if (sg == 0 || (c[i] > Q(0) ? 1 : c[i] < Q(0) ? -1 : 0) != sg) return std::nullopt;  // not a bounded triangle
+    if (sg == 0 || sign(c[i]) != sg) return std::nullopt;  // not a bounded triangle
   if (sg < 0)
     for (Q& x : c) x = -x;
-  Q a0(0), b0(0);
-  for (int i = 0; i < 3; ++i) a0 += c[i] * qdot(N[i], m.q[i]), b0 += c[i] * qcross(N[i], m.q[i]);
+  t.a0 = t.b0 = Q(0);
+  for (int i = 0; i < 3; ++i) t.a0 += c[i] * qdot(N[i], m.q[i]), t.b0 += c[i] * qcross(N[i], m.q[i]);
   const QPoint d{m.to[0] - m.q[m.k][0], m.to[1] - m.q[m.k][1]};
-  const Q a1 = c[m.k] * qdot(N[m.k], d), b1 = c[m.k] * qcross(N[m.k], d);
-  auto w_at = [&](const Q& s) { return QPoint{a0 + s * a1, b0 + s * b1}; };
-
-  const Precision256 precision;
-  Mpfi K(0);
+  t.a1 = c[m.k] * qdot(N[m.k], d), t.b1 = c[m.k] * qcross(N[m.k], d);
+  t.K = Mpfi(0);
   for (int i = 0; i < 3; ++i) {
     Mpfi hi(h[i]);
     if (body.r != Q(0)) hi = hi + Mpfi(body.r) * Mpfi::sqrt(Mpfi(len2[i]));
-    K = K + Mpfi(c[i]) * hi;
+    t.K = t.K + Mpfi(c[i]) * hi;
   }
-  if (K.sign() <= 0) return std::nullopt;  // the triangle never closes
-  // alpha^2 + beta^2 - K^2: > 0 where the triangle is not empty. Once from + to - on [s0, s1].
-  auto quad = [&](const Q& s) {
-    const QPoint w = w_at(s);
-    return Mpfi(qdot(w, w)) - K * K;
-  };
-  if (quad(Q(s0)).sign() != 1) return std::nullopt;
-  // The end s1 of the proofs: just past the root (floating point), where the quadratic is negative.
-  const Mpfi A2(a1 * a1 + b1 * b1), B2(Q(2) * (a0 * a1 + b0 * b1));
-  const Mpfi C2 = Mpfi(a0 * a0 + b0 * b0) - K * K;
-  const Mpfi disc = B2 * B2 - Mpfi(4) * A2 * C2;
+  if (t.K.sign() <= 0 || t.quad(Q(s0)).sign() != 1) return std::nullopt;
+  return t;
+}
+
+/// On [s0, s1]: the slab holds (its ends jammed, its pairs meeting), its free set is the triangle
+/// family (Checker::triangle_hole on an arc N, the jam on the rest), and the direction of (alpha,
+/// beta), where the triangle is largest, stays strictly inside N (exact). *theta: that direction
+/// at s1 as an orientation of the slab.
+bool structure(Prover& pr, const Motion& m, const Slab& slab, const Triangle& t, double s0, double s1,
+               double* theta) {
+  {
+    const Precision64 p;
+    if (!pr.piece(m, slab, s0, s1)) return false;
+  }
+  const QPoint w1 = t.w_at(Q(s1));
+  double th = std::atan2(w1[1].doubleValue(), w1[0].doubleValue());
+  while (th < slab.a) th += 2 * M_PI;
+  while (th > slab.b) th -= 2 * M_PI;
+  if (!(slab.a < th && th < slab.b)) return false;
+  *theta = th;
+  for (double delta : {0.1, 0.02, 4e-3, 8e-4}) {
+    const double t1 = th - delta, t2 = th + delta;
+    if (!(slab.a < t1 && t2 < slab.b)) continue;
+    // (alpha, beta) stays strictly inside the arc N = (t1, t2) for s in [s0, s1]: a segment
+    // between two points of a cone narrower than a half turn.
+    const QPoint A = exact_unit(orientation(t1)), B = exact_unit(orientation(t2));
+    bool inside = qcross(A, B) > Q(0);
+    for (double s : {s0, s1}) {
+      const QPoint w = t.w_at(Q(s));
+      inside = inside && qcross(A, w) > Q(0) && qcross(w, B) > Q(0);
+    }
+    if (!inside) continue;
+    const Precision64 p;
+    if (pr.triangle_on(m, t1, t2, s0, s1, t.edges) && pr.jam_box(m, slab.a, t1, s0, s1) &&
+        pr.jam_box(m, t2, slab.b, s0, s1))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness) {
+  const Precision256 precision;
+  pr.new_budget();
+  const std::optional<Triangle> t = triangle_at(pr, m, slab, s0, witness);
+  if (!t) return std::nullopt;
+  // The smaller root of A s^2 + B s + C; with the quadratic positive at s0 and negative at s1 >
+  // s0, s0 < root < s1 < the other root.
+  const Mpfi A(t->A()), B(t->B()), C = t->C();
+  const Mpfi disc = B * B - Mpfi(4) * A * C;
   if (disc.sign() != 1) return std::nullopt;
-  const Mpfi root = (-B2 - Mpfi::sqrt(disc)) / (Mpfi(2) * A2);
+  const Mpfi root = (-B - Mpfi::sqrt(disc)) / (Mpfi(2) * A);
+  // Before the move's end (exact: a closing move 1e-20 past the squeeze has it 1e-20 before).
+  if (t->quad(Q(1)).sign() != -1) return std::nullopt;
+  // The end s1 of the proofs: just past the root (floating point) where the quadratic is
+  // negative, else the move's end.
   const double s_root = root.mid();
-  if (!(s0 < s_root && s_root < 1)) return std::nullopt;
   double s1 = 1;
-  for (double f : {0.01, 0.1, 1.0}) {
-    const double x = std::min(1.0, s_root + f * (s_root - s0));
-    if (x > s_root && quad(Q(x)).sign() == -1) {
+  for (double f : {0.01, 0.1}) {
+    const double x = s_root + f * (s_root - s0);
+    if (x > s_root && x < 1 && t->quad(Q(x)).sign() == -1) {
       s1 = x;
       break;
     }
   }
-  if (quad(Q(s1)).sign() != -1) return std::nullopt;
-  // (Q1): the slab's ends are jammed and its pairs meet on [s0, s1].
-  Mpfi::precision() = 64;
-  const bool held = pr.piece(m, slab, s0, s1);
-  Mpfi::precision() = 256;
-  if (!held) return std::nullopt;
-
-  // The orientation where the triangle is largest, near the end (the slab's orientations).
-  const QPoint w1 = w_at(Q(s1));
-  double theta = std::atan2(w1[1].doubleValue(), w1[0].doubleValue());
-  while (theta < slab.a) theta += 2 * M_PI;
-  while (theta > slab.b) theta -= 2 * M_PI;
-  if (!(slab.a < theta && theta < slab.b)) return std::nullopt;
-  bool proven = false;
-  for (double delta : {0.1, 0.02, 4e-3, 8e-4}) {
-    const double t1 = theta - delta, t2 = theta + delta;
-    if (!(slab.a < t1 && t2 < slab.b)) continue;
-    // (alpha, beta) stays strictly inside the arc N = (t1, t2) for s in [s0, s1]: a segment
-    // between two points of a cone narrower than a half turn (exact).
-    const QPoint A = exact_unit(orientation(t1)), B = exact_unit(orientation(t2));
-    bool inside = qcross(A, B) > Q(0);
-    for (double s : {s0, s1}) {
-      const QPoint w = w_at(Q(s));
-      inside = inside && qcross(A, w) > Q(0) && qcross(w, B) > Q(0);
-    }
-    if (!inside) continue;
-    Mpfi::precision() = 64;  // the boxes choose their own
-    const bool ok = pr.triangle_on(m, t1, t2, s0, s1, out.edges) && pr.jam_box(m, slab.a, t1, s0, s1) &&
-                    pr.jam_box(m, t2, slab.b, s0, s1);
-    Mpfi::precision() = 256;
-    if (ok) {
-      proven = true;
-      break;
-    }
-  }
-  if (!proven) return std::nullopt;
-
-  // The smaller root of (a1^2 + b1^2) s^2 + 2 (a0 a1 + b0 b1) s + (a0^2 + b0^2 - K^2): the quadratic
-  // is positive at s0 and negative at s1, so s0 < root < s1 < the other root.
+  ExactSqueeze out;
+  if (t->quad(Q(s1)).sign() != -1 || !structure(pr, m, slab, *t, s0, s1, &out.theta)) return std::nullopt;
+  if (!(root.lower_q() > Q(s0) && root.upper_q() < Q(s1))) return std::nullopt;  // cannot happen
   out.s = root;
-  if (!(out.s.lower_q() > Q(s0) && out.s.upper_q() < Q(s1))) return std::nullopt;  // cannot happen
-  out.theta = theta;
+  out.edges = t->edges;
+  return out;
+}
+
+std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness) {
+  const Precision256 precision;
+  pr.new_budget();
+  const std::optional<Triangle> t = triangle_at(pr, m, slab, s0, witness);
+  if (!t) return std::nullopt;
+  // The quadratic positive on all of [s0, 1]: at both ends and, where it lies between, at its
+  // vertex -B / 2A (rational).
+  if (t->quad(Q(1)).sign() != 1) return std::nullopt;
+  const Q A = t->A();
+  if (A > Q(0)) {
+    const Q v = -t->B() / (Q(2) * A);
+    if (Q(s0) < v && v < Q(1) && t->quad(v).sign() != 1) return std::nullopt;
+  }
+  TriangleLasts out;
+  if (!structure(pr, m, slab, *t, s0, 1, &out.theta)) return std::nullopt;
+  out.edges = t->edges;
   return out;
 }
 

@@ -120,15 +120,23 @@ assert r[\"verdict\"]==\"refuted\" and s[\"witness\"][\"kind\"]==\"escape\" and 
 assert s[\"witness\"][\"pair\"]==[0, 1] or sorted(s[\"witness\"][\"pair\"])==[0, 2], s" "$tmp/w-past.json"'
 "$ics" certify "$tmp/w-1e-20.json" > /dev/null; st=$?
 ok '[ $st -eq 0 ]'
-# A plan the certificates cannot decide: a closing move of a loose pentagon ending just past where
-# its hole vanishes (a squeeze too shallow to prove there): `undecided`, exit 4, never `refuted`
-# (nothing is proven) nor `certified`. A batch with it and a refuted plan: the worst, 1.
-"$ics" certify "$here/cases/plan-complete-undecided-squeeze.json" --json > "$tmp/und.json"; st=$?
+# A closing move of a loose pentagon ending 2e-5 of the step past where its hole vanishes: until
+# 2026-12-20 `undecided` (the squeeze too shallow for the boxes there); the hole is the triangle of
+# three edge contacts, whose end is a root of a quadratic: refuted, witness `squeeze`, exact.
+"$ics" certify "$here/cases/plan-complete-squeeze-located.json" --json > "$tmp/sq.json"; st=$?
+ok '[ $st -eq 1 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1])); s=r[\"steps\"][0]
+assert r[\"verdict\"]==\"refuted\" and r[\"start\"]==\"certified\", r[\"verdict\"]
+assert s[\"witness\"][\"kind\"]==\"squeeze\" and \"a root of a quadratic\" in s[\"witness\"][\"note\"], s" "$tmp/sq.json"'
+# A plan the certificates cannot decide: a nonagon whose step 7 crushes a part of the hole split
+# off from the one the proof follows (the floating-point walk of every part sees it): `undecided`,
+# exit 4, never `refuted` (nothing is proven) nor `certified`. A batch with it and a refuted plan:
+# the worst, 1.
+und="$here/../certify/cases/nonagon-complete-plan-squeezes-split-part.json"
+"$ics" certify "$und" --json > "$tmp/und.json"; st=$?
 ok '[ $st -eq 4 ] && $py -c "import json,sys; r=json.load(open(sys.argv[1])); s=r[\"steps\"]
-assert r[\"verdict\"]==\"undecided\" and r[\"first_failure\"]==0 and r[\"start\"]==\"certified\", r[\"verdict\"]
-assert [x[\"verdict\"] for x in s]==[\"undecided\"] and s[0][\"witness\"][\"kind\"]==\"unproven\"" "$tmp/und.json"'
-"$ics" certify "$here/cases/plan-complete-undecided-squeeze.json" "$tmp/past.json" \
-    --criterion complete > "$tmp/und-batch.jsonl"; st=$?
+assert r[\"verdict\"]==\"undecided\" and r[\"first_failure\"]==7 and r[\"start\"]==\"certified\", r[\"verdict\"]
+assert [x[\"verdict\"] for x in s[7:]]==[\"undecided\"] * 19 and s[7][\"witness\"][\"kind\"]==\"unproven\"" "$tmp/und.json"'
+"$ics" certify "$und" "$tmp/past.json" --criterion complete > "$tmp/und-batch.jsonl"; st=$?
 ok '[ $st -eq 1 ] && $py -c "import json,sys; r=[json.loads(l) for l in open(sys.argv[1])]
 assert [(x[\"verdict\"], x[\"exit_status\"]) for x in r]==[(\"undecided\", 4), (\"refuted\", 1)], r" "$tmp/und-batch.jsonl"'
 # A move ending exactly where a pair touches across the object's width (|q0 - q1| = 11/5 = 2 + 2r

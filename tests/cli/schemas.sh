@@ -30,12 +30,15 @@ cat > "$tmp/past.json" <<'JSON'
  "steps": [{"disc": 0, "to": ["1/2", "-0.5"]}]}
 JSON
 "$ics" certify "$tmp/past.json" --json --criterion complete > "$tmp/report-complete-escape.json" || true
-# A plan the complete criterion's certificates cannot decide (verdict "undecided"): a closing
-# move of the loose pentagon that ends within 1e-5 past where its hole vanishes (a squeeze the
-# certificates cannot prove that close).
-"$ics" certify "$root/tests/cli/cases/plan-complete-undecided-squeeze.json" --json > "$tmp/report-complete-undecided.json" || true
+# A plan the complete criterion's certificates cannot decide (verdict "undecided"): a nonagon
+# whose step 7 crushes a part of the hole split off from the one the proof follows.
+"$ics" certify "$root/tests/certify/cases/nonagon-complete-plan-squeezes-split-part.json" --json > "$tmp/report-complete-undecided.json" || true
 $py -c "import json,sys; assert json.load(open(sys.argv[1]))['verdict'] == 'undecided'" "$tmp/report-complete-undecided.json" ||
-  { echo "FAIL: the closing move just past the squeeze is not undecided"; exit 1; }
+  { echo "FAIL: the nonagon whose step 7 crushes a split-off part is not undecided"; exit 1; }
+# A squeeze located exactly (the triangle of three edge contacts closes: a root of a quadratic).
+"$ics" certify "$root/tests/cli/cases/plan-complete-squeeze-located.json" --json > "$tmp/report-complete-squeeze-located.json" || true
+$py -c "import json,sys; assert json.load(open(sys.argv[1]))['steps'][0]['witness']['kind'] == 'squeeze'" "$tmp/report-complete-squeeze-located.json" ||
+  { echo "FAIL: the closing move just past the squeeze is not refuted by a squeeze"; exit 1; }
 # A pair that touches exactly across the object's width at the end of the move (critical).
 "$ics" certify "$root/tests/certify/cases/pentagon-complete-plan-pair-touches-across-width.json" --json \
     > "$tmp/report-complete-critical.json" || true
@@ -45,6 +48,13 @@ $py -c "import json,sys; assert json.load(open(sys.argv[1]))['verdict'] == 'crit
 "$ics" certify "$root/tests/certify/cases/pentagon-complete-plan-closing-move-past-immobilization.json" --json \
     > "$tmp/report-complete-squeeze.json" || true
 "$ics" maxics "$root/data/paper-triangle.json" --disc 0 --dir 0,-1 --criterion complete --exact --json > "$tmp/out-maxics-complete-exact.json"
+$py -c "import json,sys; json.dump(json.load(open(sys.argv[1]))['scene'], open(sys.argv[2], 'w'))" \
+    "$root/tests/cli/cases/plan-complete-squeeze-located.json" "$tmp/squeeze-scene.json"
+"$ics" maxics "$tmp/squeeze-scene.json" --disc 0 --criterion complete --exact --json \
+    --dir=-14530947997533789605259/312500000000000000000000,46499033592108126736829/500000000000000000000000 \
+    > "$tmp/out-maxics-complete-exact-squeeze.json"
+$py -c "import json,sys; assert len(json.load(open(sys.argv[1]))['event']['edges']) == 3" "$tmp/out-maxics-complete-exact-squeeze.json" ||
+  { echo "FAIL: the located squeeze's maxics has no edges"; exit 1; }
 # The other JSON the tool prints: maxics (three ways), caged, escape, batch records, errors.
 "$ics" maxics "$root/data/pentagon-loose.json" --disc 0 --dir 1,-2 --json > "$tmp/out-maxics-fp.json"
 "$ics" maxics "$root/data/rational-triangle.json" --disc 0 --dir 0,-1 --exact --json > "$tmp/out-maxics-exact.json"
@@ -106,7 +116,7 @@ for f in sorted(glob.glob(os.path.join(tmp, "plan-*.json"))):
 for f in sorted(glob.glob(os.path.join(tmp, "report-*.json"))):
     expect(report, f, True)
 for name, schema in [("maxics-fp", "maxics"), ("maxics-exact", "maxics"), ("maxics-complete", "maxics"),
-                     ("maxics-complete-exact", "maxics"),
+                     ("maxics-complete-exact", "maxics"), ("maxics-complete-exact-squeeze", "maxics"),
                      ("caged-yes", "complete-cage"), ("caged-no", "complete-cage"), ("escape-found", "escape"),
                      ("escape-caged", "escape"), ("error", "error"), ("explain-scene", "explain"),
                      ("explain-plan", "explain"), ("grasp", "grasp"), ("plan-summary", "plan-summary"),
