@@ -59,9 +59,9 @@ Witness unproven(const std::string& why, double s) {
 /// object's pose itself at s = 0, where no strict certificate exists).
 /// *critical: a pair touches at some instant (a zero margin; Prover::pairs_by_width).
 bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double* s_fail, double s_free = 0,
-                bool* critical = nullptr) {
+                bool* critical = nullptr, double s_start = 0) {
   pr.new_budget();
-  double s = 0, len = 1;
+  double s = s_start, len = 1 - s_start;
   bool fresh = false;
   std::vector<double> touches;  // the ends of the proven pieces where a pair touches
   // The ends of the pieces proven with the current slab since it was adopted, and the witness
@@ -69,7 +69,7 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
   struct Proven {
     double s, witness;
   };
-  std::vector<Proven> since{{0.0, witness}};
+  std::vector<Proven> since{{s_start, witness}};
   while (s < 1) {
     const double s1 = std::min(1.0, s + len);
     bool touch = false;
@@ -495,19 +495,26 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
       // stays non-empty to the end of the move (exact, squeeze_event.hpp): a closing move that
       // stops just short of the squeeze, which no box of (theta, s) can show.
       const bool chained = !(done.empty() && immobilizing_start);
-      std::optional<double> triangle_from;  // where the triangle's proof took over
-      if (!ok && chained)
-        if (const std::optional<TriangleLasts> lasts = triangle_lasts(pr, m, *slab, s_fail, witness)) {
+      // Where the hole grows again before the end, the box certificates take over from where the
+      // triangle's proof stopped (a few times at most).
+      std::optional<double> triangle_from;  // where the triangle's proof took over to the end
+      for (int round = 0; !ok && chained && round < 3; ++round) {
+        const std::optional<TriangleLasts> lasts = triangle_lasts(pr, m, *slab, s_fail, witness);
+        if (!lasts) break;
+        witness = lasts->theta;
+        char buf[300];
+        std::snprintf(buf, sizeof buf,
+                      "step %zu: from s = %.9g to %.9g the object's hole is the triangle of the discs' contacts "
+                      "with edges %d, %d, %d of the object, proven not empty (exact)",
+                      i, s_fail, lasts->s_end, lasts->edges[0], lasts->edges[1], lasts->edges[2]);
+        note += (note.empty() ? "" : "; ") + std::string(buf);
+        if (lasts->s_end >= 1) {
           ok = true;
           triangle_from = s_fail;
-          witness = lasts->theta;
-          char buf[240];
-          std::snprintf(buf, sizeof buf,
-                        "step %zu: from s = %.9g on the object's hole is the triangle of the discs' contacts with "
-                        "edges %d, %d, %d of the object, proven not empty to the step's end (exact)",
-                        i, s_fail, lasts->edges[0], lasts->edges[1], lasts->edges[2]);
-          note += (note.empty() ? "" : "; ") + std::string(buf);
+          break;
         }
+        ok = prove_step(pr, m, *slab, witness, &s_fail, 0, &touches, lasts->s_end);
+      }
       if (!note.empty()) rep.note += (rep.note.empty() ? "" : "; ") + note;
       // Past where the triangle's proof took over, the slab's free set is that one triangle
       // (proven): the floating-point walk of the parts, which cannot resolve a hole about to

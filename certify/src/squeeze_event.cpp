@@ -110,40 +110,71 @@ std::optional<Triangle> triangle_at(Prover& pr, const Motion& m, const Slab& sla
   return t;
 }
 
-/// On [s0, s1]: the slab holds (its ends jammed, its pairs meeting), its free set is the triangle
-/// family (Checker::triangle_hole on an arc N, the jam on the rest), and the direction of (alpha,
-/// beta), where the triangle is largest, stays strictly inside N (exact). *theta: that direction
-/// at s1 as an orientation of the slab.
+/// On [s0, s1] (the slab's ends and pairs proven by the caller): the slab's free set is the
+/// triangle family (Checker::triangle_hole on an arc N, the jam on the rest of the slab), and the
+/// direction of (alpha, beta), where the triangle is largest, stays strictly inside N (exact).
+/// Where no arc N holds the directions of the whole piece (the hole turning as it grows again past
+/// a pinch), the piece is halved, each half with its own N (down to `max_depth`). *theta: that
+/// direction at s1 as an orientation of the slab.
+bool structure_on(Prover& pr, const Motion& m, const Slab& slab, const Triangle& t, double s0, double s1,
+                  double* theta, int max_depth, int depth = 0) {
+  // The direction in the middle of the piece, as an orientation of the slab.
+  auto direction = [&](double s) {
+    const QPoint w = t.w_at(Q(s));
+    double th = std::atan2(w[1].doubleValue(), w[0].doubleValue());
+    while (th < slab.a) th += 2 * M_PI;
+    while (th > slab.b) th -= 2 * M_PI;
+    return th;
+  };
+  const double th = direction(0.5 * (s0 + s1));
+  if (slab.a < th && th < slab.b) {
+    // Widest first: the jam outside N is the easier the wider N (the hole widens as it grows
+    // again), the triangle's structure the easier the narrower.
+    for (double delta : {0.3, 0.1, 0.02, 4e-3, 8e-4}) {
+      const double t1 = th - delta, t2 = th + delta;
+      if (!(slab.a < t1 && t2 < slab.b)) continue;
+      // (alpha, beta) stays strictly inside the arc N = (t1, t2) for s in [s0, s1]: a segment
+      // between two points of a cone narrower than a half turn.
+      const QPoint A = exact_unit(orientation(t1)), B = exact_unit(orientation(t2));
+      bool inside = qcross(A, B) > Q(0);
+      for (double s : {s0, s1}) {
+        const QPoint w = t.w_at(Q(s));
+        inside = inside && qcross(A, w) > Q(0) && qcross(w, B) > Q(0);
+      }
+      if (!inside) continue;
+      const Precision64 p;
+      const bool tri = pr.triangle_on(m, t1, t2, s0, s1, t.edges);
+      if (tri && pr.jam_box(m, slab.a, t1, s0, s1) && pr.jam_box(m, t2, slab.b, s0, s1)) {
+        *theta = direction(s1);
+        return true;
+      }
+      if (tri) break;  // the jam failed: a narrower arc would not mend it
+    }
+  }
+  if (depth >= max_depth || pr.boxes > pr.budget_end) return false;
+  const double sm = 0.5 * (s0 + s1);
+  return structure_on(pr, m, slab, t, s0, sm, theta, max_depth, depth + 1) &&
+         structure_on(pr, m, slab, t, sm, s1, theta, max_depth, depth + 1);
+}
+
+/// structure_on with (Q1): the slab's ends jammed and its pairs meeting on [s0, s1].
 bool structure(Prover& pr, const Motion& m, const Slab& slab, const Triangle& t, double s0, double s1,
-               double* theta) {
+               double* theta, int max_depth) {
   {
     const Precision64 p;
     if (!pr.piece(m, slab, s0, s1)) return false;
   }
-  const QPoint w1 = t.w_at(Q(s1));
-  double th = std::atan2(w1[1].doubleValue(), w1[0].doubleValue());
-  while (th < slab.a) th += 2 * M_PI;
-  while (th > slab.b) th -= 2 * M_PI;
-  if (!(slab.a < th && th < slab.b)) return false;
-  *theta = th;
-  for (double delta : {0.1, 0.02, 4e-3, 8e-4}) {
-    const double t1 = th - delta, t2 = th + delta;
-    if (!(slab.a < t1 && t2 < slab.b)) continue;
-    // (alpha, beta) stays strictly inside the arc N = (t1, t2) for s in [s0, s1]: a segment
-    // between two points of a cone narrower than a half turn.
-    const QPoint A = exact_unit(orientation(t1)), B = exact_unit(orientation(t2));
-    bool inside = qcross(A, B) > Q(0);
-    for (double s : {s0, s1}) {
-      const QPoint w = t.w_at(Q(s));
-      inside = inside && qcross(A, w) > Q(0) && qcross(w, B) > Q(0);
-    }
-    if (!inside) continue;
-    const Precision64 p;
-    if (pr.triangle_on(m, t1, t2, s0, s1, t.edges) && pr.jam_box(m, slab.a, t1, s0, s1) &&
-        pr.jam_box(m, t2, slab.b, s0, s1))
-      return true;
-  }
-  return false;
+  return structure_on(pr, m, slab, t, s0, s1, theta, max_depth);
+}
+
+/// The quadratic is positive on all of [a, b]: at both ends and, where it lies between, at its
+/// vertex -B / 2A (rational).
+bool positive_on(const Triangle& t, const Q& a, const Q& b) {
+  if (t.quad(a).sign() != 1 || t.quad(b).sign() != 1) return false;
+  const Q A = t.A();
+  if (!(A > Q(0))) return true;
+  const Q v = -t.B() / (Q(2) * A);
+  return !(a < v && v < b) || t.quad(v).sign() == 1;
 }
 
 }  // namespace
@@ -173,7 +204,7 @@ std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Sla
     }
   }
   ExactSqueeze out;
-  if (t->quad(Q(s1)).sign() != -1 || !structure(pr, m, slab, *t, s0, s1, &out.theta)) return std::nullopt;
+  if (t->quad(Q(s1)).sign() != -1 || !structure(pr, m, slab, *t, s0, s1, &out.theta, 10)) return std::nullopt;
   if (!(root.lower_q() > Q(s0) && root.upper_q() < Q(s1))) return std::nullopt;  // cannot happen
   out.s = root;
   out.edges = t->edges;
@@ -185,17 +216,24 @@ std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const S
   pr.new_budget();
   const std::optional<Triangle> t = triangle_at(pr, m, slab, s0, witness);
   if (!t) return std::nullopt;
-  // The quadratic positive on all of [s0, 1]: at both ends and, where it lies between, at its
-  // vertex -B / 2A (rational).
-  if (t->quad(Q(1)).sign() != 1) return std::nullopt;
-  const Q A = t->A();
-  if (A > Q(0)) {
-    const Q v = -t->B() / (Q(2) * A);
-    if (Q(s0) < v && v < Q(1) && t->quad(v).sign() != 1) return std::nullopt;
-  }
+  // The quadratic positive on all of [s0, 1] (else the triangle closes: exact_squeeze's case, or
+  // exactly at the end, where nothing strict can be shown). Then pieces from s0 on, doubling after
+  // a success and halved after a failure (as the walk's), each with the structure proven.
+  if (!positive_on(*t, Q(s0), Q(1))) return std::nullopt;
   TriangleLasts out;
-  if (!structure(pr, m, slab, *t, s0, 1, &out.theta)) return std::nullopt;
   out.edges = t->edges;
+  double s = s0, len = 1 - s0;
+  while (s < 1 && len > 1e-6 * (1 - s0) && pr.boxes <= pr.budget_end) {
+    const double s1 = std::min(1.0, s + len);
+    double theta = 0;
+    if (structure(pr, m, slab, *t, s, s1, &theta, 4)) {
+      s = s1, out.theta = theta, len *= 2;
+    } else {
+      len /= 2;
+    }
+  }
+  if (!(s > s0)) return std::nullopt;
+  out.s_end = s;
   return out;
 }
 

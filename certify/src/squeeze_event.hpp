@@ -28,15 +28,17 @@ struct ExactSqueeze {
 /// contact, the normals not spanning the plane, the structure failing on every N tried).
 std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness);
 
-/// The converse near a step's end: from where the proof stopped (s0, as above), the object's part
-/// is the triangle of three edge contacts and the triangle's quadratic stays positive to the end
-/// of the move (exact: at both ends and at its vertex); with the same structure proven on [s0, 1]
-/// the part is not empty and stays enclosed to the end: the step is caged (a closing move that
-/// stops 1e-20 short of the squeeze). `theta`: where the triangle is largest at the end (the
-/// witness for the next step).
+/// The converse: from where the proof stopped (s0, as above) the object's part is the triangle of
+/// three edge contacts and stays non-empty and enclosed: pieces of s from s0 on, each with the
+/// triangle's quadratic positive on it (exact: at its ends and its vertex) and the same structure
+/// proven, as far as they reach (`s_end`, 1 at the end of the move: a closing move that stops
+/// 1e-20 short of the squeeze; less where the hole, grown again past a pinch, is no longer that
+/// triangle: there the box certificates take over again). `theta`: where the triangle is largest
+/// at s_end (the witness from there on).
 struct TriangleLasts {
   std::array<int, 3> edges{-1, -1, -1};
   double theta = 0;
+  double s_end = 0;
 };
 std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness);
 
