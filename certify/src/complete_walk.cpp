@@ -686,6 +686,9 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
     auto first_step = [&](const Motion& mm, Slab& sl, double& w) {
       return immobilizing ? prove_first_step(pr, mm, sl, w, theta0, &s_fail, &note) : prove_step(pr, mm, sl, w, &s_fail);
     };
+    // The lower end a certified move: first for an opening (a bracket whose lower end fails is
+    // given up before the costlier refutation), after the exact squeeze is tried for a squeeze.
+    if (!squeeze && !first_step(lo, *slab, w_lo)) return std::nullopt;
     if (first_step(hi, s_hi, w_hi)) return std::nullopt;
     // A squeeze of the triangle of three edge contacts: located exactly, a root of a quadratic
     // (squeeze_event.hpp), past where the proof stopped; the proof of the move to t_hi up to
@@ -710,9 +713,9 @@ ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Num
         return std::string();
       });
     if (!w) return std::nullopt;
-    // Otherwise the lower end is a certified move (with the exact squeeze the proof of the move
-    // to t_hi up to where it stopped and the triangle's structure past it show the cage instead).
-    if (!exact_sq && !first_step(lo, *slab, w_lo)) return std::nullopt;
+    // Without the exact squeeze, the lower end a certified move (with it the proof of the move to
+    // t_hi up to where it stopped and the triangle's structure past it show the cage instead).
+    if (squeeze && !exact_sq && !first_step(lo, *slab, w_lo)) return std::nullopt;
     ExactMaxIcs r;
     // The bracket in length: t_lo |v| from below, s* t_hi |v| from above (MPFI, outward).
     Mpfi::precision() = 256;
