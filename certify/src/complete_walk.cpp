@@ -502,15 +502,19 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
         const std::optional<TriangleLasts> lasts = triangle_lasts(pr, m, *slab, s_fail, witness);
         if (!lasts) break;
         witness = lasts->theta;
-        char buf[300];
+        char buf[360];
         std::snprintf(buf, sizeof buf,
                       "step %zu: from s = %.9g to %.9g the object's hole is the triangle of the discs' contacts "
-                      "with edges %d, %d, %d of the object, proven not empty (exact)",
-                      i, s_fail, lasts->s_end, lasts->edges[0], lasts->edges[1], lasts->edges[2]);
+                      "with edges %d, %d, %d of the object, proven not empty (exact)%s",
+                      i, s_fail, lasts->s_end, lasts->edges[0], lasts->edges[1], lasts->edges[2],
+                      lasts->critical && lasts->s_end >= 1
+                          ? "; it closes exactly at the step's end, a point: the object held with zero margin"
+                          : "");
         note += (note.empty() ? "" : "; ") + std::string(buf);
         if (lasts->s_end >= 1) {
           ok = true;
           triangle_from = s_fail;
+          if (lasts->critical) touches = true;  // zero margin: `critical`
           break;
         }
         ok = prove_step(pr, m, *slab, witness, &s_fail, 0, &touches, lasts->s_end);

@@ -35,10 +35,13 @@ std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Sla
 /// 1e-20 short of the squeeze; less where the hole, grown again past a pinch, is no longer that
 /// triangle: there the box certificates take over again). `theta`: where the triangle is largest
 /// at s_end (the witness from there on).
+/// `critical`: the triangle closes exactly at the step's end (r = 0, decided in rationals: a move
+/// closing exactly onto an immobilizing grasp), caged with zero margin there.
 struct TriangleLasts {
   std::array<int, 3> edges{-1, -1, -1};
   double theta = 0;
   double s_end = 0;
+  bool critical = false;
 };
 std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness);
 

@@ -561,22 +561,26 @@ TEST_CASE("regression: a move closing exactly onto immobilization was refuted un
   REQUIRE(rep.steps.size() == 2);
   CHECK(rep.steps[0].verdict == Verdict::Certified);
   CHECK(rep.steps[1].verdict == Verdict::Critical);
-  // The box certificates alone: the first step, not the closing one (a limit, not a refutation).
+  // The box certificates alone prove the first step, not the closing one: no box shows a hole of
+  // zero size. Until 2026-12-20 that step was `undecided` (a limit, not a refutation); past where
+  // the boxes stop, the hole is the triangle of the three edge contacts, and its quadratic's root
+  // is exactly the step's end (r = 0: decided in rationals): critical.
   complete.ics_first = false;
   complete.escape_paths = false;
   complete.box_budget = 20000;
   const certify::Report boxes = certify::certify_plan(plan, complete);
   REQUIRE(boxes.steps.size() == 2);
   CHECK(boxes.steps[0].verdict == Verdict::Certified);
-  REQUIRE(boxes.steps[1].witness);
-  const certify::Witness& w = *boxes.steps[1].witness;
-  CHECK(w.kind == "unproven");
-  CHECK(boxes.steps[1].verdict == Verdict::Undecided);  // not proven caged, and no escape claimed
-  CHECK(boxes.verdict == Verdict::Undecided);
-  // Where the proof stopped: disc 0 on its segment from (2, -0.5) to (2, 0) at that s.
-  CHECK(w.disc_x == Approx(2.0));
-  CHECK(w.disc_y == Approx(-0.5 + 0.5 * w.s).margin(1e-12));
-  CHECK(std::abs(w.theta) < 0.5);  // the hole followed is the object's, about theta = 0
+  CHECK(boxes.steps[1].verdict == Verdict::Critical);
+  CHECK(boxes.verdict == Verdict::Critical);
+  CHECK_FALSE(boxes.by_paper_certifier);
+  INFO(boxes.note);
+  CHECK(boxes.note.find("closes exactly at the step's end") != std::string::npos);
+  // Stopped 1e-9 of the closing move short (2, -1e-9 / 2): certified, not critical.
+  io::PlanSpec short_of = plan;
+  short_of.steps[1].to[1] = io::Number{"-0.0000000005", -5e-10};
+  const certify::Report shy = certify::certify_plan(short_of, complete);
+  CHECK(shy.verdict == Verdict::Certified);
 }
 
 TEST_CASE("regression: a random heptagon's complete plan was unproven where a hole opened near a slab's end",
