@@ -448,8 +448,9 @@ QPoint edge_normal(const Body& body, int edge) {
   const QPoint& b = body.difference[(edge + 1) % body.difference.size()];
   return {b[1] - a[1], a[0] - b[0]};
 }
-/// An orientation's exact point of the unit circle (as unit<NT>, in rationals).
-QPoint unit_q(const Orientation& o) {
+}  // namespace
+
+QPoint exact_unit(const Orientation& o) {
   const Q t = Q(o.t) + Q(o.t2), d = Q(1) + t * t;
   const Q c = (Q(1) - t * t) / d, s = Q(2) * t / d;
   switch (o.quarter) {
@@ -459,7 +460,6 @@ QPoint unit_q(const Orientation& o) {
     default: return {c, s};
   }
 }
-}  // namespace
 
 int width_sign(const Body& body, const QPoint& x, int edge) {
   const QPoint& a = body.difference[edge];
@@ -485,7 +485,7 @@ bool touches_in_arc(const Body& body, const Motion& m, int i, int j, int edge, d
   // R(-theta) x turns clockwise as theta grows: from x_a (at a) to x_b (at b), an arc shorter
   // than a half turn; n is in that closed wedge, and on x's side.
   auto turned = [&](const Orientation& o) {
-    const QPoint e = unit_q(o);
+    const QPoint e = exact_unit(o);
     return QPoint{x[0] * e[0] + x[1] * e[1], x[1] * e[0] - x[0] * e[1]};
   };
   const QPoint xa = turned(box.a), xb = box.point ? xa : turned(box.b);

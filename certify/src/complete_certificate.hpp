@@ -24,6 +24,9 @@ struct Orientation {
   double theta = 0.0;
 };
 Orientation orientation(double theta);
+/// The exact point of the unit circle an Orientation stands for, in rationals (its doubles taken
+/// exactly, as the checkers' enclosures take them).
+QPoint exact_unit(const Orientation& o);
 
 /// The object as the certificates see it: its polygon centred at the vertex mean, P - P, r.
 struct Body {

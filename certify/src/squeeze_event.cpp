@@ -18,19 +18,6 @@ namespace {
 Q qdot(const QPoint& a, const QPoint& b) { return a[0] * b[0] + a[1] * b[1]; }
 Q qcross(const QPoint& a, const QPoint& b) { return a[0] * b[1] - a[1] * b[0]; }
 
-/// The exact point of the unit circle an Orientation stands for (complete_certificate.hpp): its
-/// doubles taken exactly, as the checkers take them.
-QPoint exact_unit(const Orientation& o) {
-  const Q t = Q(o.t) + Q(o.t2), d = Q(1) + t * t;
-  const Q c = (Q(1) - t * t) / d, s = Q(2) * t / d;
-  switch (o.quarter) {
-    case 1: return {-s, c};
-    case 2: return {-c, -s};
-    case 3: return {s, -c};
-    default: return {c, s};
-  }
-}
-
 /// MPFI at 256 bits while in scope; the checkers' boxes, inside, choose their own (Precision64).
 struct Precision256 {
   Precision256() { Mpfi::precision() = 256; }
