@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -95,13 +96,20 @@ py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, b
     {
       py::gil_scoped_release release;
       const io::Number dx = io::parse_number(text(dir.x()), "direction"), dy = io::parse_number(text(dir.y()), "direction");
-      r = criterion == "complete" ? ce::exact_complete_max_ics(s.spec, disc, dx, dy)
+      r = criterion == "complete" ? ce::exact_complete_max_ics(s.spec, disc, dx, dy, digits)
                                   : ce::exact_max_ics(s.spec, disc, dx, dy, digits);
     }
-    if (criterion == "complete")
-      return py::dict("value"_a = r.value, "lo"_a = r.lo, "hi"_a = r.hi,
-                      "event"_a = py::dict("kind"_a = r.event, "pair"_a = py::make_tuple(r.i, r.j)),
-                      "criterion"_a = "complete", "arithmetic"_a = "exact", "decided_by"_a = ce::to_string(r.decided_by));
+    if (criterion == "complete") {
+      // As `ics maxics --criterion complete --exact --json`: the pair of an opening, the width of
+      // a width event, the edges of a squeeze located exactly.
+      py::dict event("kind"_a = r.event);
+      if (r.event != "squeeze") event["pair"] = py::make_tuple(r.i, r.j);
+      if (std::isfinite(r.width)) event["width"] = r.width;
+      if (r.squeeze_edges.size() == 3)
+        event["edges"] = py::make_tuple(r.squeeze_edges[0], r.squeeze_edges[1], r.squeeze_edges[2]);
+      return py::dict("value"_a = r.value, "lo"_a = r.lo, "hi"_a = r.hi, "event"_a = event, "criterion"_a = "complete",
+                      "arithmetic"_a = "exact", "decided_by"_a = ce::to_string(r.decided_by));
+    }
     py::dict event("kind"_a = r.event == "immobilized" ? "immobilized" : "crossing",
                    "source"_a = k::canonical_source(r.event));
     if (r.i >= 0) event["pair"] = py::make_tuple(r.i, r.j), event["edge"] = r.edge, event["vertex"] = r.vertex;

@@ -82,6 +82,27 @@ def test_complete_criterion_exactly_certify_and_bracket():
         plan.certify(criterion="strict")
 
 
+def test_complete_exact_squeeze_located_as_the_tool_has_it():
+    # A closing move of the loose pentagon: its hole closes as the triangle of three edge contacts,
+    # a root of a quadratic (30 digits); the module and the tool give the same value (to the
+    # rounding of the direction, which the module normalises in doubles first) and edges.
+    plan = json.load(open(os.path.join(CASES, "plan-complete-squeeze-located.json")))
+    scene = ics.Scene.load(plan["scene"])
+    fx, fy = (Fraction(c) for c in plan["scene"]["discs"][0])
+    tx, ty = (Fraction(c) for c in plan["steps"][0]["to"])
+    d = (float(tx - fx), float(ty - fy))
+    m = scene.max_ics(0, d, exact=True, criterion="complete")
+    assert m["event"]["kind"] == "squeeze" and len(m["event"]["edges"]) == 3 and "pair" not in m["event"]
+    path = os.path.join(os.environ.get("TMPDIR", "/tmp"), "ics-squeeze-scene-%d.json" % os.getpid())
+    json.dump(plan["scene"], open(path, "w"))
+    try:
+        t = tool_json("maxics", path, "--disc", "0", "--dir=%r,%r" % d, "--criterion", "complete", "--exact")
+    finally:
+        os.remove(path)
+    assert len(m["value"]) >= 30 and list(t["event"]["edges"]) == list(m["event"]["edges"])
+    assert abs(Fraction(t["max_ics"]) - Fraction(m["value"])) < Fraction(1, 10**14) * Fraction(m["value"])
+
+
 def test_plan_with_the_complete_criterion_names_it_and_certifies():
     # The pentagon turned by 58 degrees about its area centroid (no translation: no survey).
     poly = [(0, 0), (2, 0), (2.5, 1.2), (1, 2), (-0.5, 1.1)]
