@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "ics/io/error.hpp"
@@ -561,6 +563,23 @@ io::PlanSpec to_plan_spec(const PlanResult& r, const io::SceneSpec& scene) {
     p.steps.push_back(st);
   }
   return p;
+}
+
+std::string far_frame_hint(const Scene& scene, const Pose& goal) {
+  Vec2 c = Vec2::Zero();
+  for (const Vec2& v : scene.polygon) c += v / static_cast<double>(scene.polygon.size());
+  const double diam = kernel::diameter(scene.polygon);
+  const Vec2 from = Vec2(scene.object_pose.x, scene.object_pose.y) + kernel::rotate(scene.object_pose.theta, c);
+  const Vec2 to = Vec2(goal.x, goal.y) + kernel::rotate(goal.theta, c);
+  if (!(c.norm() > 10 * diam && (to - from).norm() > 10 * diam)) return "";
+  const Vec2 in_place = from - kernel::rotate(goal.theta, c);
+  char buf[420];
+  std::snprintf(buf, sizeof buf,
+                "; the goal is the pose of the object's frame, whose origin lies %.3g from the polygon: this goal "
+                "moves the polygon's vertex mean by %.3g (to turn it to theta = %.17g where it is: --goal "
+                "%.17g,%.17g,%.17g, plus the move in x and y)",
+                c.norm(), (to - from).norm(), goal.theta, in_place.x(), in_place.y(), goal.theta);
+  return buf;
 }
 
 }  // namespace ics::planner

@@ -18,6 +18,18 @@ out=$("$ics" maxics "$data/pentagon-loose.json" --disc 1 --dir 1,0 --criterion c
 ok '[[ "$out" == *"not an immobilizing grasp"* ]]'
 out=$("$ics" maxics "$data/paper-triangle-grasp-r0.05.json" --disc 1 --dir "0.866,0.5")
 ok '[[ "$out" != *"not an immobilizing grasp"* ]]'
+# A polygon written at 1e6 with the pose 0: a goal that turns the object's frame about its origin
+# throws the polygon 1e6 away; the refusal says why and gives the goal that turns it in place, which
+# plans (exit 0; the plan is certified before it is written).
+cat > "$tmp/far.json" <<'JSON'
+{"polygon": [[1000000.0, 1000000.0], [1000001.2, 1000000.1], [1000001.8, 1000000.9], [1000001.1, 1000001.7],
+ [1000000.2, 1000001.5], [999999.7, 1000000.7]], "disc_radius": 0.04, "object_pose": [0, 0, 0],
+ "grasp": {"edges": [0, 2, 4], "at": ["0.6082752550845462", "0.51087313547874", "0.4999999998015519"]}}
+JSON
+out=$("$ics" plan "$tmp/far.json" --goal 0,0,0.8 -o "$tmp/far-plan.json" 2>&1); st=$?
+ok '[ $st -eq 2 ] && [[ "$out" == *"the goal is the pose of the object'"'"'s frame, whose origin lies 1.41e+06 from the polygon"* ]]'
+in_place=$(printf '%s' "$out" | sed -n 's/.*--goal \([^ ]*\), plus.*/\1/p')
+ok '[ -n "$in_place" ] && "$ics" plan "$tmp/far.json" --goal "$in_place" -o "$tmp/far-plan.json" > /dev/null'
 ok '"$ics" curves "$data/paper-triangle.json" --disc 0 --dir 0,-1 --svg "$tmp/c.svg" > /dev/null && grep -q "<svg" "$tmp/c.svg"'
 ok '"$ics" show "$data/pentagon-loose.json" --svg "$tmp/s.svg" > /dev/null && grep -q "<polygon" "$tmp/s.svg"'
 ok '"$ics" demo --out "$tmp/demo" > /dev/null && [ -s "$tmp/demo/curves.svg" ]'

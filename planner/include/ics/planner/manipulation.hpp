@@ -58,6 +58,12 @@ PlanResult plan_manipulation(const Scene& scene, const Pose& goal, const Options
 /// object (so that, exactly, the discs do not penetrate it). Throws io::InputError on bad numbers.
 PlanResult plan_scene(const io::SceneSpec& scene, const std::array<io::Number, 3>& goal, Options options);
 
+/// For an infeasible goal: where the object's frame lies far from its polygon (a polygon written at
+/// 1e6 with the pose 0), a goal pose turns the polygon about that distant origin; the hint says so,
+/// with the goal that turns it in place (its vertex mean kept). Empty when the frame is near or the
+/// goal does not move the polygon far. `scene` as written (the world), `goal` the pose asked for.
+std::string far_frame_hint(const Scene& scene, const Pose& goal);
+
 /// The plan file of a plan_scene result: the scene as written (a `grasp` scene gets the disc
 /// centres the plan starts from), every planned coordinate the frame's origin plus an offset.
 io::PlanSpec to_plan_spec(const PlanResult& result, const io::SceneSpec& scene);
