@@ -17,6 +17,7 @@
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/complete_moves.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "gmp_text.hpp"
 #include "int128_text.hpp"
 #include "one_step.hpp"
 #include "oracle.hpp"
@@ -861,10 +862,6 @@ TEST_CASE("regression: a release that frees the object's turning before a pair o
   check_proven_escape_in_last_step(plan);
 }
 
-namespace {
-mpq_class gmp_rational(const std::string& text);
-}  // namespace
-
 TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the paper's exact immobilization",
           "[certify][complete][oracle]") {
   // The pentagon plan's fourth move (rotate: close disc 0) from where the first three leave the
@@ -896,37 +893,11 @@ TEST_CASE("exact complete MaxICS of a closing move: the squeeze brackets the pap
   // by Sturm sequences) to every digit both give.
   CHECK(complete.squeeze_edges.size() == 3);
   CHECK(complete.value == paper.value);
-  CHECK(gmp_rational(complete.lo) <= gmp_rational(paper.hi));
-  CHECK(gmp_rational(paper.lo) <= gmp_rational(complete.hi));
+  CHECK(oracle::gmp_rational(complete.lo) <= oracle::gmp_rational(paper.hi));
+  CHECK(oracle::gmp_rational(paper.lo) <= oracle::gmp_rational(complete.hi));
 }
 
 namespace {
-/// An exact rational from a scene's text ("a/b", "-1.25", "3e-4"), in GMP: arithmetic of the
-/// tests' own, not the certifier's.
-mpq_class gmp_rational(const std::string& text) {
-  if (text.find('/') != std::string::npos) {
-    mpq_class q(text);
-    q.canonicalize();
-    return q;
-  }
-  std::string mant = text;
-  long exp10 = 0;
-  if (const size_t e = text.find_first_of("eE"); e != std::string::npos) {
-    mant = text.substr(0, e);
-    exp10 = std::stol(text.substr(e + 1));
-  }
-  const bool neg = !mant.empty() && mant[0] == '-';
-  if (neg || (!mant.empty() && mant[0] == '+')) mant = mant.substr(1);
-  if (const size_t dot = mant.find('.'); dot != std::string::npos) {
-    exp10 -= static_cast<long>(mant.size() - dot - 1);
-    mant.erase(dot, 1);
-  }
-  mpz_class num(mant, 10), pow;  // base 10: a leading 0 is not octal
-  mpz_ui_pow_ui(pow.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
-  mpq_class q = exp10 < 0 ? mpq_class(num, pow) : mpq_class(num * pow);
-  q.canonicalize();
-  return neg ? mpq_class(-q) : q;
-}
 /// The sign of a + b sqrt(c), c > 0 (exact).
 int sign_with_root(const mpq_class& a, const mpq_class& b, const mpq_class& c) {
   const int sa = sgn(a), sb = sgn(b);
@@ -954,12 +925,12 @@ TEST_CASE("complete certifier: a move onto the object's width is critical, 1e-20
     // The premise, in GMP: the width across edge 0 (from (0, 0) to (2, 0)) is the largest y of a
     // vertex, and the distance at the end is exactly that plus 2r.
     mpq_class width = 0;
-    for (const auto& v : plan.scene.polygon) width = std::max(width, gmp_rational(v[1].text));
-    REQUIRE(gmp_rational(plan.scene.polygon[0][1].text) == 0);
-    REQUIRE(gmp_rational(plan.scene.polygon[1][1].text) == 0);
-    const mpq_class w = width + 2 * gmp_rational(plan.scene.disc_radius.text);
-    const mpq_class dx = gmp_rational(T[0].text) - gmp_rational(discs[1][0].text);
-    const mpq_class dy = gmp_rational(T[1].text) - gmp_rational(discs[1][1].text);
+    for (const auto& v : plan.scene.polygon) width = std::max(width, oracle::gmp_rational(v[1].text));
+    REQUIRE(oracle::gmp_rational(plan.scene.polygon[0][1].text) == 0);
+    REQUIRE(oracle::gmp_rational(plan.scene.polygon[1][1].text) == 0);
+    const mpq_class w = width + 2 * oracle::gmp_rational(plan.scene.disc_radius.text);
+    const mpq_class dx = oracle::gmp_rational(T[0].text) - oracle::gmp_rational(discs[1][0].text);
+    const mpq_class dy = oracle::gmp_rational(T[1].text) - oracle::gmp_rational(discs[1][1].text);
     REQUIRE(w == mpq_class(11, 5));
     REQUIRE(dx * dx + dy * dy == w * w);
   }
@@ -1002,14 +973,14 @@ TEST_CASE("complete certifier: the same touching move shifted by 1e6 and scaled 
     io::PlanSpec q = p;
     auto num = [](const mpq_class& v) { return io::Number{v.get_str(), v.get_d()}; };
     for (auto& v : q.scene.polygon)
-      for (auto& c : v) c = num(k * gmp_rational(c.text));
-    q.scene.disc_radius = num(k * gmp_rational(p.scene.disc_radius.text));
+      for (auto& c : v) c = num(k * oracle::gmp_rational(c.text));
+    q.scene.disc_radius = num(k * oracle::gmp_rational(p.scene.disc_radius.text));
     for (int a = 0; a < 2; ++a)
-      q.scene.object_pose[a] = num(k * gmp_rational(p.scene.object_pose[a].text) + shift);
+      q.scene.object_pose[a] = num(k * oracle::gmp_rational(p.scene.object_pose[a].text) + shift);
     for (auto& d : *q.scene.discs)
-      for (auto& c : d) c = num(k * gmp_rational(c.text) + shift);
+      for (auto& c : d) c = num(k * oracle::gmp_rational(c.text) + shift);
     for (auto& st : q.steps)
-      for (auto& c : st.to) c = num(k * gmp_rational(c.text) + shift);
+      for (auto& c : st.to) c = num(k * oracle::gmp_rational(c.text) + shift);
     return q;
   };
   for (const auto& [k, shift] : {std::pair<mpq_class, mpq_class>{1, 1000000}, {1000, 0}, {mpq_class(1, 1000), -3}}) {
@@ -1029,7 +1000,7 @@ TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 
   CHECK(r.i + r.j == 1);
   REQUIRE(std::isfinite(r.width));
   CHECK(r.width == Approx(2.2).epsilon(1e-15));
-  const mpq_class lo = gmp_rational(r.lo), hi = gmp_rational(r.hi), value = gmp_rational(r.value);
+  const mpq_class lo = oracle::gmp_rational(r.lo), hi = oracle::gmp_rational(r.hi), value = oracle::gmp_rational(r.value);
   const mpq_class e28(1, mpz_class("10000000000000000000000000000"));  // 1e-28
   CHECK(lo < hi);
   CHECK(mpq_class((hi - lo) / hi) < e28);
@@ -1037,8 +1008,8 @@ TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 
   // The oracle: f(L) = |q0 + L (1, -2) / sqrt 5 - q1|^2 - (11/5)^2 = A + B sqrt 5 changes sign in
   // [lo, hi] (GMP; A = |w|^2 + L^2 - W^2, B = 2 L w . (1, -2) / 5, w = q0 - q1).
   const auto& d = *spec.discs;
-  const mpq_class wx = gmp_rational(d[0][0].text) - gmp_rational(d[1][0].text);
-  const mpq_class wy = gmp_rational(d[0][1].text) - gmp_rational(d[1][1].text);
+  const mpq_class wx = oracle::gmp_rational(d[0][0].text) - oracle::gmp_rational(d[1][0].text);
+  const mpq_class wy = oracle::gmp_rational(d[0][1].text) - oracle::gmp_rational(d[1][1].text);
   auto f_sign = [&](const mpq_class& L) {
     const mpq_class A = wx * wx + wy * wy + L * L - mpq_class(121, 25), B = 2 * L * (wx - 2 * wy) / 5;
     return sign_with_root(A, B, 5);
@@ -1047,8 +1018,8 @@ TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 
   CHECK(f_sign(hi) > 0);
   // One step along (1, -2) to the MaxICS -+ 1e-20: certified and refuted.
   const io::Point from = d[0];
-  const io::Point towards{io::Number{mpq_class(gmp_rational(from[0].text) + 1).get_str(), from[0].value + 1},
-                          io::Number{mpq_class(gmp_rational(from[1].text) - 2).get_str(), from[1].value - 2}};
+  const io::Point towards{io::Number{mpq_class(oracle::gmp_rational(from[0].text) + 1).get_str(), from[0].value + 1},
+                          io::Number{mpq_class(oracle::gmp_rational(from[1].text) - 2).get_str(), from[1].value - 2}};
   for (const char* offset : {"-1e-20", "1e-20"}) {
     INFO(offset);
     const certify::Report rep =
@@ -1095,13 +1066,13 @@ TEST_CASE("complete certifier: on random grasps a pair parting across the width 
     }
     CHECK(nearest < 1e-12 * dist);
     CHECK(std::abs(L - m.max_ics) < 1e-8 * kernel::diameter(ks.polygon));
-    const mpq_class lo = gmp_rational(e.lo), hi = gmp_rational(e.hi);
+    const mpq_class lo = oracle::gmp_rational(e.lo), hi = oracle::gmp_rational(e.hi);
     CHECK(mpq_class((hi - lo) / hi) < mpq_class(1, mpz_class("10000000000000000000000000")));  // 1e-25
     const io::Point from = (*spec.discs)[k];
     // Exactly from + (dx, dy): the direction the bracket is of (a double sum turned it by 1e-16,
     // moving the event by more than 1e-20).
     auto sum = [&](const io::Number& a, const io::Number& b) {
-      const mpq_class v = gmp_rational(a.text) + gmp_rational(b.text);
+      const mpq_class v = oracle::gmp_rational(a.text) + oracle::gmp_rational(b.text);
       return io::Number{v.get_str(), v.get_d()};
     };
     const io::Point towards{sum(from[0], dx), sum(from[1], dy)};

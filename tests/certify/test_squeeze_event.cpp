@@ -12,6 +12,7 @@
 #include "ics/certify/certify.hpp"
 #include "ics/io/error.hpp"
 #include "ics/io/scene_io.hpp"
+#include "gmp_text.hpp"
 #include "oracle.hpp"
 
 using namespace ics;
@@ -26,27 +27,6 @@ std::string text(double x) {
   return buf;
 }
 io::Number number(double x) { return {text(x), x}; }
-/// A decimal text ("-1.25", "3e-4") as an exact rational (GMP: the tests' own arithmetic).
-mpq_class rational(const std::string& decimal) {
-  std::string mant = decimal;
-  long exp10 = 0;
-  if (const size_t e = decimal.find_first_of("eE"); e != std::string::npos) {
-    mant = decimal.substr(0, e);
-    exp10 = std::stol(decimal.substr(e + 1));
-  }
-  const bool neg = !mant.empty() && mant[0] == '-';
-  if (neg) mant = mant.substr(1);
-  if (const size_t dot = mant.find('.'); dot != std::string::npos) {
-    exp10 -= static_cast<long>(mant.size() - dot - 1);
-    mant.erase(dot, 1);
-  }
-  mpz_class num(mant, 10), pow;
-  mpz_ui_pow_ui(pow.get_mpz_t(), 10, static_cast<unsigned long>(exp10 < 0 ? -exp10 : exp10));
-  mpq_class r = exp10 < 0 ? mpq_class(num, pow) : mpq_class(num * pow);
-  r.canonicalize();
-  return neg ? mpq_class(-r) : r;
-}
-
 /// A closing move from a loose cage: a random immobilizing grasp (an n-gon, n = 3 + trial % 5,
 /// r = 0.03 on even trials, else 0; the pose near the origin, or at 1e6 every third trial) with
 /// disc k pulled back along its edge's outward normal by 0.1% to 3% of the diameter; it moves
@@ -110,8 +90,8 @@ TEST_CASE("exact squeeze of a closing move equals the paper's exact immobilizati
     // The triangle that closes is the grasp's: each disc against its own contact edge.
     for (int i = 0; i < 3; ++i) CHECK(complete.squeeze_edges[i] == c->edges[i]);
     CHECK(complete.value == paper->value);
-    CHECK(rational(complete.lo) <= rational(paper->hi));
-    CHECK(rational(paper->lo) <= rational(complete.hi));
+    CHECK(oracle::gmp_rational(complete.lo) <= oracle::gmp_rational(paper->hi));
+    CHECK(oracle::gmp_rational(paper->lo) <= oracle::gmp_rational(complete.hi));
     CHECK(complete.decided_by == certify::DecidedBy::Exact);
     if (c->spec.disc_radius.value > 0) ++r_positive;
     if (c->spec.object_pose[0].value > 1e5) ++far;
@@ -135,7 +115,8 @@ TEST_CASE("complete certifier: a closing move 1e-20 short of the exact squeeze i
     ++tried;
     // The direction as the plan has it: towards = from + dir exactly.
     const io::Point from = (*c->spec.discs)[c->k];
-    const mpq_class tx = rational(from[0].text) + rational(c->dx.text), ty = rational(from[1].text) + rational(c->dy.text);
+    const mpq_class tx = oracle::gmp_rational(from[0].text) + oracle::gmp_rational(c->dx.text);
+    const mpq_class ty = oracle::gmp_rational(from[1].text) + oracle::gmp_rational(c->dy.text);
     const io::Point towards{io::Number{tx.get_str(), tx.get_d()}, io::Number{ty.get_str(), ty.get_d()}};
     for (const char* offset : {"-1e-20", "1e-20"}) {
       INFO("trial " << trial << ", MaxICS " << paper->value << " " << offset);
