@@ -20,7 +20,10 @@ ics_test(test_kernel
   kernel/test_max_ics.cpp
   kernel/test_complete_notes.cpp
   kernel/test_complete.cpp
-  kernel/test_escape.cpp)
+  kernel/test_escape.cpp
+  kernel/test_offset_solver.cpp)
+# The offset solver's internals (kernel/src/complete_internal.hpp).
+target_include_directories(test_kernel PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 ics_test(test_io io/test_number.cpp io/test_scene_io.cpp io/test_hostile.cpp)
 ics_test(test_planner planner/test_grasp.cpp planner/test_plan.cpp planner/test_approach.cpp planner/test_frame.cpp
   planner/test_plan_check.cpp)

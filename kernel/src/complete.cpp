@@ -131,7 +131,7 @@ OffsetFit CompleteSlices::fit(double theta, const std::vector<int>& which, const
 }
 
 OffsetFit CompleteSlices::fit(double theta, const int* which, int count, const FitHint* hint) const {
-  OffsetSolver solver{poly_, normals_, offsets_, {}, diam_};
+  OffsetSolver solver{poly_, normals_, offsets_, {}, diam_, {}};
   // R(-theta) once (the fit's callers evaluate it millions of times).
   const double c = std::cos(theta), s = std::sin(theta);
   auto turn_back = [&](const Vec2& v) { return Vec2(c * v.x() + s * v.y(), -s * v.x() + c * v.y()); };

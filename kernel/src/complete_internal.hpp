@@ -41,6 +41,15 @@ struct OffsetSolver {
     double f = INFINITY;
     Vec2 u = Vec2::Zero();
   };
+  /// The points' distances at the last u whose objective was evaluated in full: optimal() is
+  /// called at the point just evaluated (a warm fit's basis), and uses them.
+  struct Distances {
+    Vec2 u = Vec2::Constant(NAN);
+    double d[3];
+    bool vertex[3];
+    int index[3];
+  };
+  mutable Distances last;
   double sd(const Vec2& x, bool* vertex, int* index) const;
   double objective(const Vec2& u, double stop_above) const;
   void add_candidate(const Vec2& u, double s_claim, Best& best) const;

@@ -15,13 +15,20 @@ struct SliceField {
   static constexpr int cost = 1;
   double lipschitz() const { return sl.jam_lipschitz(); }
   double operator()(double theta, OffsetFit* fit, bool* negative) {
-    FitHint h = hint;
-    const double j = sl.jam_margin(theta, &last, &h);
+    // The fit itself, not jam_margin: that one updates its hint, and the probes of a walk all
+    // start from the anchor's (copying the hint per probe was an allocation per evaluation).
+    static constexpr int all[3] = {0, 1, 2};
+    last = sl.fit(theta, all, 3, &hint);
+    const double j = last.s - sl.radius();
     if (j < 0) *negative = true;
     if (fit) *fit = last;
     return j;
   }
-  void anchor(double theta) { hint = {rotate(theta, last.u), last.contacts, true}; }
+  void anchor(double theta) {
+    hint.tau = rotate(theta, last.u);
+    hint.basis = last.contacts;  // copy-assigned: reuses the hint's storage
+    hint.set = true;
+  }
 };
 
 /// The larger of the jam margins of two configurations (a step's two ends); `negative` follows

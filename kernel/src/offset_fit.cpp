@@ -58,16 +58,53 @@ namespace complete_detail {
 
 // signed_distance_feature with the solver's unit normals and offsets (no square root per edge:
 // the offset fit's inner loop).
+//
+// Outside P the nearest feature is the edge whose line is farthest from x, or one of its ends:
+// if the nearest point is a vertex p between edges a and b, x - p lies in the cone of their
+// normals, and every other edge f has line value n_f.(x - p) - (h_f - n_f.p) <= n_f.(x - p) <
+// max(n_a.(x - p), n_b.(x - p)) (n_f lies outside that cone, farther in angle from x - p); if it
+// is inside an edge, that edge's line is the distance and bounds every other line. So one pass
+// over the lines, then the foot on that edge. (The loop over every visible edge with its clamped
+// foot was 38% of a complete MaxICS.) Near ties the farthest line may be a neighbour's: the
+// distance is the same to rounding.
 double OffsetSolver::sd(const Vec2& x, bool* vertex, int* index) const {
-  return nearest_feature(poly, x, [&](int e) { return normals[e].dot(x) - offsets[e]; }, vertex, index);
+  const int n = static_cast<int>(poly.size());
+  double line_max = -INFINITY;
+  int e = 0;
+  for (int k = 0; k < n; ++k) {
+    const double line = normals[k].dot(x) - offsets[k];
+    if (line > line_max) line_max = line, e = k;
+  }
+  if (line_max <= 0) {
+    if (vertex) *vertex = false;
+    if (index) *index = e;
+    return line_max;
+  }
+  const int next = e + 1 == n ? 0 : e + 1;
+  auto along = [&](const Vec2& p) { return -normals[e].y() * p.x() + normals[e].x() * p.y(); };
+  const double t = along(x - poly[e]);
+  if (t > 0 && t < along(poly[next] - poly[e])) {
+    if (vertex) *vertex = false;
+    if (index) *index = e;
+    return line_max;
+  }
+  const int v = t <= 0 ? e : next;
+  if (vertex) *vertex = true;
+  if (index) *index = v;
+  return (x - poly[v]).norm();
 }
 
 double OffsetSolver::objective(const Vec2& u, double stop_above) const {
   double f = -INFINITY;
-  for (const Vec2& q : points) {
-    f = std::max(f, sd(q - u, nullptr, nullptr));
-    if (f > stop_above) return f;
+  for (int i = 0; i < points.count; ++i) {
+    last.d[i] = sd(points[i] - u, &last.vertex[i], &last.index[i]);
+    f = std::max(f, last.d[i]);
+    if (f > stop_above) {
+      last.u = Vec2::Constant(NAN);
+      return f;
+    }
   }
+  last.u = u;
   return f;
 }
 
@@ -105,15 +142,13 @@ void OffsetSolver::solve_triple(const Piece& a, const Piece& b, const Piece& c, 
     }
   }
   if (!circle) {
-    Eigen::Matrix3d m;
-    Eigen::Vector3d rhs;
-    for (int k = 0; k < 3; ++k) {
-      m.row(k) << rows[k].a.x(), rows[k].a.y(), rows[k].beta;
-      rhs(k) = rows[k].gamma;
-    }
-    const double det = m.determinant();
+    // Three lines: Cramer's rule, x = sum_k gamma_k (row_{k+1} x row_{k+2}) / det.
+    Eigen::Vector3d r[3];
+    for (int k = 0; k < 3; ++k) r[k] << rows[k].a.x(), rows[k].a.y(), rows[k].beta;
+    const Eigen::Vector3d c0 = r[1].cross(r[2]), c1 = r[2].cross(r[0]), c2 = r[0].cross(r[1]);
+    const double det = r[0].dot(c0);
     if (std::abs(det) < 1e-14) return;
-    const Eigen::Vector3d x = m.inverse() * rhs;
+    const Eigen::Vector3d x = (rows[0].gamma * c0 + rows[1].gamma * c1 + rows[2].gamma * c2) / det;
     add_candidate(Vec2(x(0), x(1)), x(2), best);
     return;
   }
@@ -263,21 +298,69 @@ bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<Feat
     for (const Vec2& v : poly) h = std::max(h, w.dot(v));
     return w.dot(x_of[i]) - h;
   };
+  const bool known = last.u == u;  // the objective was just evaluated here
   for (int i = 0; i < static_cast<int>(points.size()); ++i) {
     const Vec2 x = x_of[i] = points[i] - u;
     bool vertex = false;
     int idx = 0;
-    const double d = sd(x, &vertex, &idx);
+    const double d = known ? (vertex = last.vertex[i], idx = last.index[i], last.d[i]) : sd(x, &vertex, &idx);
     if (d < f - tau) continue;
     if (contacts) contacts->push_back({i, vertex, idx});
-    if (d > 0)
-      for (int v = 0; v < n; ++v) {
+    if (d > tau) {
+      // Outside: the vertices within d + tau of x and the edges whose lines are within tau of d
+      // are contiguous runs of the boundary around the nearest feature (w.x - h_P(w), the
+      // distance to the supporting line of normal w, is concave in the angle of w where it is
+      // positive; the vertices lie within sqrt(2 d tau) of the nearest point), so they are
+      // walked from it, not looped over (the loop, with a square root per vertex, was a fifth
+      // of a warm fit).
+      auto near_vertex = [&](int v) {
         const Vec2 y = x - poly[v];
         const double len = y.norm();
-        if (len <= d + tau && len > 0) sup.push_back({i, y / len, 0.0});
+        if (len > d + tau || len == 0) return false;
+        sup.push_back({i, y / len, 0.0});
+        return true;
+      };
+      auto near_line = [&](int e) {
+        if (normals[e].dot(x) - offsets[e] < d - tau) return false;
+        sup.push_back({i, normals[e], 0.0});
+        return true;
+      };
+      // Vertices: from vertex idx (or edge idx's two ends) both ways while near (`|`: both ends
+      // are tested and recorded).
+      int lo_v = idx, hi_v = vertex ? idx : (idx + 1) % n;
+      if (vertex ? near_vertex(idx) : (near_vertex(lo_v) | near_vertex(hi_v))) {
+        for (int k = 1; k < n; ++k) {
+          lo_v = (lo_v + n - 1) % n;
+          if (lo_v == hi_v || !near_vertex(lo_v)) break;
+        }
+        for (int k = 1; k < n; ++k) {
+          hi_v = (hi_v + 1) % n;
+          if (hi_v == lo_v || !near_vertex(hi_v)) break;
+        }
       }
-    for (int e = 0; e < n; ++e)
-      if (normals[e].dot(x) - offsets[e] >= d - tau) sup.push_back({i, normals[e], 0.0});
+      // Edges: from edge idx (or vertex idx's two edges) both ways while near.
+      int lo_e = vertex ? (idx + n - 1) % n : idx, hi_e = idx;
+      const bool any = vertex ? (near_line(lo_e) | near_line(hi_e)) : near_line(idx);
+      if (any) {
+        for (int k = 1; k < n; ++k) {
+          lo_e = (lo_e + n - 1) % n;
+          if (lo_e == hi_e || !near_line(lo_e)) break;
+        }
+        for (int k = 1; k < n; ++k) {
+          hi_e = (hi_e + 1) % n;
+          if (hi_e == lo_e || !near_line(hi_e)) break;
+        }
+      }
+    } else {
+      if (d > 0)
+        for (int v = 0; v < n; ++v) {
+          const Vec2 y = x - poly[v];
+          const double len = y.norm();
+          if (len <= d + tau && len > 0) sup.push_back({i, y / len, 0.0});
+        }
+      for (int e = 0; e < n; ++e)
+        if (normals[e].dot(x) - offsets[e] >= d - tau) sup.push_back({i, normals[e], 0.0});
+    }
   }
   for (Support& k : sup) k.value = support_value(k.point, k.w);
   const double need = f - kOptimalityGap * scale;
@@ -304,22 +387,25 @@ bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<Feat
 
 OffsetFit OffsetSolver::solve(const Vec2& start, const Piece* basis, int basis_size) const {
   const double tau = 1e-10 * scale;
-  Best best;
-  best.u = start;
-  best.f = objective(start, INFINITY);
   OffsetFit out;
   out.contacts.reserve(4);
   bool done = false;
+  Best best;
   if (basis && (basis_size == 2 || basis_size == 3)) {
-    Best b;
-    if (basis_size == 3) solve_triple(basis[0], basis[1], basis[2], b);
-    else solve_pair(basis[0], basis[1], b);
-    if (b.f < INFINITY && optimal(b.u, b.f, tau, &out.contacts)) {
-      out.s = b.f;
-      out.u = b.u;
+    // The previous fit's basis: in a walk, 96% of fits end here (the start's objective is not
+    // needed then).
+    if (basis_size == 3) solve_triple(basis[0], basis[1], basis[2], best);
+    else solve_pair(basis[0], basis[1], best);
+    if (best.f < INFINITY && optimal(best.u, best.f, tau, &out.contacts)) {
+      out.s = best.f;
+      out.u = best.u;
       return out;
     }
   }
+  // The local search starts from the better of the basis's point and `start` (convex: any start
+  // leads to the minimum; the better one to fewer rounds).
+  const double at_start = objective(start, INFINITY);
+  if (!(best.f <= at_start)) best.u = start, best.f = at_start;
   // Local search: the pieces of each point's nearest feature, then of its neighbourhood (a
   // point near a vertex, with r = 0 at a jam, has its minimum on the next edge's line: before the
   // second stage, such fits fell through to the wide search's ~4000 triples).
