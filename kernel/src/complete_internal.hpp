@@ -91,8 +91,10 @@ struct JamWalk {
 /// section; the walk jumps over it when that minimum stays above the level. The second is a
 /// numerical judgement (a well with two minima in 1e-6 rad could hide a crossing), documented in
 /// docs/math.md; the exact path does not rely on it.
+/// `start`, when set, is a fit at (or near) `from` whose basis the first probe tries (a walk
+/// that goes on where another stopped: a cold fit costs ~13 warm ones).
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
-                 double sign, int* evaluations);
+                 double sign, int* evaluations, const FitHint* start = nullptr);
 
 /// The same walk on max(jam margin of `first`, jam margin of `second`) (sign +1): the first
 /// orientation where both configurations are jammed to below the level. For a step of one disc
@@ -100,6 +102,10 @@ JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double len
 /// convex in the travel (docs/math.md, section 7), so there it stays below the level
 /// throughout the step. `went_negative` follows `first`.
 JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,
-                       double length, double level, double eta, int* evaluations);
+                       double length, double level, double eta, int* evaluations,
+                       const FitHint* start_first = nullptr, const FitHint* start_second = nullptr);
+
+/// A hint for the next fit at orientation theta from a fit there (object frame).
+inline FitHint hint_from(const OffsetFit& fit, double theta) { return {rotate(theta, fit.u), fit.contacts, true}; }
 
 }  // namespace ics::kernel::complete_detail

@@ -125,17 +125,19 @@ constexpr double kNoiseGap = 1e-9;
 std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, double eta, int* evaluations) {
   std::vector<Interval> out;
   double theta = a;
-  bool inside = sl.jam_margin(a) >= -eta;
+  FitHint hint;  // each walk starts from the fit where the last one stopped
+  bool inside = sl.jam_margin(a, nullptr, &hint) >= -eta;
   ++*evaluations;
   double start = a;
   for (int guard = 0; guard < 100000 && theta < b; ++guard) {
     // Inside: to where the margin falls to -2 eta; outside: to where it climbs back to -eta
     // (walk_jam stops where sign * margin <= level + tolerance).
     const complete_detail::JamWalk w = inside
-        ? complete_detail::walk_jam(sl, theta, +1, b - theta, -2.5 * eta, 0.5 * eta, 1.0, evaluations)
-        : complete_detail::walk_jam(sl, theta, +1, b - theta, 0.5 * eta, 0.5 * eta, -1.0, evaluations);
+        ? complete_detail::walk_jam(sl, theta, +1, b - theta, -2.5 * eta, 0.5 * eta, 1.0, evaluations, &hint)
+        : complete_detail::walk_jam(sl, theta, +1, b - theta, 0.5 * eta, 0.5 * eta, -1.0, evaluations, &hint);
     if (!std::isfinite(w.t)) break;
     theta += std::max(w.t, 1e-15);
+    hint = complete_detail::hint_from(w.fit, theta);
     if (inside) {
       out.push_back({start, theta});
     } else if (!out.empty() && theta - out.back().hi < kNoiseGap) {

@@ -173,14 +173,16 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
 }  // namespace
 
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
-                 double sign, int* evaluations) {
-  SliceField field{sl, {}, {}};
+                 double sign, int* evaluations, const FitHint* start) {
+  SliceField field{sl, start ? *start : FitHint{}, {}};
   return walk_field(field, from, sigma, length, level, eta, sign, evaluations);
 }
 
 JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,
-                       double length, double level, double eta, int* evaluations) {
-  JointField field{{first, {}, {}}, {second, {}, {}}};
+                       double length, double level, double eta, int* evaluations, const FitHint* start_first,
+                       const FitHint* start_second) {
+  JointField field{{first, start_first ? *start_first : FitHint{}, {}},
+                   {second, start_second ? *start_second : FitHint{}, {}}};
   return walk_field(field, from, sigma, length, level, eta, 1.0, evaluations);
 }
 

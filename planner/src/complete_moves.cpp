@@ -33,7 +33,10 @@ namespace {
 /// Whether the object's hole, followed from orientation theta, shrinks to nothing somewhere
 /// along the move (sampled at 128 fractions; at each, the largest jam margin within 0.05 rad of
 /// where the hole was): a closing move that pushes on after the object is held. The walk does not
-/// see a squeeze shallower than its merge tolerance, nor one it steps over.
+/// see a squeeze shallower than its merge tolerance, nor one it steps over. At each fraction a
+/// short golden section (12 steps: the deepest point to 3e-4 rad, enough to follow the hole) is
+/// tried first; a margin it reaches bounds the largest from below, so where that clears the
+/// threshold the full one (50 steps) is not needed (it was 15% of a complete plan's time).
 bool squeezes(const Scene& s, int disc, const Vec2& to, double theta, double tol, double pinch) {
   Scene at = s;
   const Vec2 from = s.discs[disc];
@@ -45,10 +48,16 @@ bool squeezes(const Scene& s, int disc, const Vec2& to, double theta, double tol
   for (double f : fractions) {
     at.discs[disc] = from + f * (to - from);
     const k::CompleteSlices sl(at);
-    theta = sl.deepest_hole(theta - 0.05, theta + 0.05, 50);
     // Before the end, a hole thinner than `pinch` is a near-immobilization on the way (the disc
     // pushes on through it): the exact certificates cannot show the object has room there.
-    if (sl.jam_margin(theta) < (f < 1 ? pinch : -tol)) return true;
+    const double need = f < 1 ? pinch : -tol;
+    const double quick = sl.deepest_hole(theta - 0.05, theta + 0.05, 12);
+    if (sl.jam_margin(quick) >= need) {
+      theta = quick;
+      continue;
+    }
+    theta = sl.deepest_hole(theta - 0.05, theta + 0.05, 50);
+    if (sl.jam_margin(theta) < need) return true;
   }
   return false;
 }
