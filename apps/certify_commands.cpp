@@ -50,14 +50,17 @@ std::optional<k::Criterion> criterion_option(const std::string& name) {
 }
 
 int run_certify(const std::string& path, bool as_json, bool fp, bool strict_poses, bool exact_only,
-                const std::string& criterion) {
+                const std::string& criterion, bool no_paper_first) {
   const io::PlanSpec plan = io::load_plan(path);
   const auto progress = terminal_progress();
   ce::CertifyOptions options;
   options.exact_only = exact_only;
   options.criterion = criterion_option(criterion);
+  options.ics_first = !no_paper_first;
   const k::Criterion chosen =
       options.criterion.value_or(plan.criterion == "complete" ? k::Criterion::Complete : k::Criterion::Ics);
+  if (no_paper_first && chosen != k::Criterion::Complete)
+    throw UsageError("--no-paper-first: only with the complete criterion (--criterion complete, or a plan that names it)");
   if (progress)
     options.progress = [&](size_t done, size_t total) {
       progress("certifying: step " + std::to_string(done) + " of " + std::to_string(total));
@@ -160,14 +163,15 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
                   s.witness->s, s.witness->i, s.witness->j, s.witness->theta, s.witness->amount,
                   s.witness->path.empty() ? "" : "; escape path in --json");
     else if (s.witness && s.witness->kind == "unproven" && s.witness->note != "after an earlier failure")
-      std::printf(" (unproven at s = %.6g, disc %d at (%.9g, %.9g), the hole followed at theta = %.6g: %s)",
-                  s.witness->s, plan.steps[s.index].disc, s.witness->disc_x, s.witness->disc_y, s.witness->theta,
+      std::printf(" (unproven at s = %s, disc %d at (%.9g, %.9g), the hole followed at theta = %.6g: %s)",
+                  ce::fraction_text(s.witness->s).c_str(), plan.steps[s.index].disc, s.witness->disc_x, s.witness->disc_y, s.witness->theta,
                   s.witness->note.c_str());
     else if (s.witness && !s.witness->note.empty())
-      std::printf(" (%s at s = %.6g: %s)", s.witness->kind.c_str(), s.witness->s, s.witness->note.c_str());
+      std::printf(" (%s at s = %s: %s)", s.witness->kind.c_str(), ce::fraction_text(s.witness->s).c_str(),
+                  s.witness->note.c_str());
     else if (s.witness)
-      std::printf(" (%s at s = %.6g, disc at (%.9g, %.9g), theta = %.6g, by %.3g)", s.witness->kind.c_str(),
-                  s.witness->s, s.witness->disc_x, s.witness->disc_y, s.witness->theta, s.witness->amount);
+      std::printf(" (%s at s = %s, disc at (%.9g, %.9g), theta = %.6g, by %.3g)", s.witness->kind.c_str(),
+                  ce::fraction_text(s.witness->s).c_str(), s.witness->disc_x, s.witness->disc_y, s.witness->theta, s.witness->amount);
     if (fp) std::printf(" [floating point: %s]", fpv[s.index].c_str());
     std::printf("\n");
   }
@@ -194,10 +198,14 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
 
 namespace {
 /// Many plans: one JSON Lines record per plan on stdout, in input order; the worst exit status.
-int run_certify_batch(const std::vector<std::string>& paths, int threads, bool exact_only, const std::string& criterion) {
+int run_certify_batch(const std::vector<std::string>& paths, int threads, bool exact_only, const std::string& criterion,
+                      bool no_paper_first) {
   ce::CertifyOptions options;
   options.exact_only = exact_only;
   options.criterion = criterion_option(criterion);
+  options.ics_first = !no_paper_first;  // plans checked with the paper's criterion do not use it
+  if (no_paper_first && criterion == "ics")
+    throw UsageError("--no-paper-first: only with the complete criterion (--criterion complete, or plans that name it)");
   const auto records = ce::certify_files(paths, threads, options, [](const ce::BatchRecord& r) {
     json j{{"version", ICS_VERSION}, {"file", r.file}, {"verdict", r.verdict}};
     if (!r.criterion.empty()) j["criterion"] = r.criterion;
@@ -237,7 +245,7 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   struct Opts {
     std::string plan;
     std::vector<std::string> plans;
-    bool json = false, fp = false, strict_poses = false, exact_only = false;
+    bool json = false, fp = false, strict_poses = false, exact_only = false, no_paper_first = false;
     int jobs = 1;
     std::string criterion;
   };
@@ -255,15 +263,19 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
   c->add_flag("--strict-poses", o->strict_poses, "fail (exit 1) when a recorded object_pose is outside the exact cage");
   c->add_flag("--exact-only", o->exact_only,
               "decide every step on the exact path (no interval filter first): the reference, and slower");
+  c->add_flag("--no-paper-first", o->no_paper_first,
+              "complete criterion: decide every step with its own certificates, without trying the paper's exact "
+              "certifier first (an ICS cage is a complete cage): for checking them, and slower");
   c->footer("Exit status: 0 certified, 3 critical (caged with zero margin), 1 refuted (or, with --strict-poses, a "
             "recorded pose outside the cage), 2 invalid input; with several plans the worst of them (invalid, "
             "refuted, critical, certified).");
   c->callback([o, &action] {
     action = [o] {
       if (o->plans.size() == 1)
-        return run_certify(o->plans[0], o->json, o->fp, o->strict_poses, o->exact_only, o->criterion);
+        return run_certify(o->plans[0], o->json, o->fp, o->strict_poses, o->exact_only, o->criterion,
+                           o->no_paper_first);
       if (o->fp || o->strict_poses) throw UsageError("--fp and --strict-poses: with one plan only");
-      return run_certify_batch(o->plans, o->jobs, o->exact_only, o->criterion);
+      return run_certify_batch(o->plans, o->jobs, o->exact_only, o->criterion, o->no_paper_first);
     };
   });
 

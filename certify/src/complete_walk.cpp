@@ -34,12 +34,9 @@
 namespace ics::certify::complete {
 namespace {
 
-/// s for people: %g (std::to_string prints 1e-9 as 0.000000).
-std::string shortest(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", s);
-  return buf;
-}
+/// s for people: %g (std::to_string prints 1e-9 as 0.000000), never rounded onto an end of the
+/// step it lies inside.
+std::string shortest(double s) { return fraction_text(s); }
 
 Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
 

@@ -2,6 +2,8 @@
 // when it cannot decide, the exact path; pose warnings along the way.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <optional>
 
 #include "approach_check.hpp"
@@ -23,6 +25,16 @@ const char* to_string(Verdict v) {
     case Verdict::Refuted: return "refuted";
   }
   return "?";
+}
+
+std::string fraction_text(double s) {
+  char buf[40];
+  for (int digits = 6; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, s);
+    const double shown = std::strtod(buf, nullptr);
+    if ((shown < 1 || !(s < 1)) && (shown > 0 || !(s > 0))) break;
+  }
+  return buf;
 }
 
 int exit_status(Verdict v) {

@@ -14,6 +14,7 @@
 
 namespace ics::certify::complete {
 namespace {
+using exact::Ex;
 
 Q qdot(const QPoint& a, const QPoint& b) { return a[0] * b[0] + a[1] * b[1]; }
 Q qcross(const QPoint& a, const QPoint& b) { return a[0] * b[1] - a[1] * b[0]; }
@@ -34,7 +35,9 @@ struct Triangle {
   std::array<int, 3> edges{-1, -1, -1};
   Q a0, b0, a1, b1;
   Mpfi K;
-  std::optional<Q> K_rational;  ///< K exactly, when r = 0
+  /// K exactly: a rational plus r times a sum of square roots of rationals (CORE::Expr decides
+  /// the sign of |w|^2 - K^2 exactly, zero included, by its separation bounds).
+  Ex K_exact;
   QPoint w_at(const Q& s) const { return {a0 + s * a1, b0 + s * b1}; }
   Mpfi quad(const Q& s) const {
     const QPoint w = w_at(s);
@@ -88,10 +91,12 @@ std::optional<Triangle> triangle_at(Prover& pr, const Motion& m, const Slab& sla
   for (int i = 0; i < 3; ++i) t.a0 += c[i] * qdot(N[i], m.q[i]), t.b0 += c[i] * qcross(N[i], m.q[i]);
   const QPoint d{m.to[0] - m.q[m.k][0], m.to[1] - m.q[m.k][1]};
   t.a1 = c[m.k] * qdot(N[m.k], d), t.b1 = c[m.k] * qcross(N[m.k], d);
-  if (body.r == Q(0)) {
+  {
     Q k(0);
     for (int i = 0; i < 3; ++i) k += c[i] * h[i];
-    t.K_rational = k;
+    t.K_exact = Ex(k);
+    if (body.r != Q(0))
+      for (int i = 0; i < 3; ++i) t.K_exact += Ex(body.r * c[i]) * CORE::sqrt(Ex(len2[i]));
   }
   t.K = Mpfi(0);
   for (int i = 0; i < 3; ++i) {
@@ -210,17 +215,18 @@ std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const S
   const std::optional<Triangle> t = triangle_at(pr, m, slab, s0, witness);
   if (!t) return std::nullopt;
   // The quadratic positive on all of [s0, 1] (else the triangle closes: exact_squeeze's case), or
-  // on [s0, 1) with its root exactly at 1 (r = 0: rational, decided in rationals), falling all the
-  // way (the vertex -B / 2A at or past 1): the hole is a point at the step's end, the object held
-  // with zero margin. Then pieces from s0 on, doubling after a success and halved after a failure
+  // on [s0, 1) with its root exactly at 1 (decided exactly: in rationals for r = 0, by CORE::Expr
+  // over the square roots of the edges' squared lengths for r > 0), falling all the way (the
+  // vertex -B / 2A at or past 1): the hole is a point at the step's end, the object held with zero
+  // margin. Then pieces from s0 on, doubling after a success and halved after a failure
   // (as the walk's), each with the structure proven.
   TriangleLasts out;
   out.edges = t->edges;
   if (!positive_on(*t, Q(s0), Q(1))) {
-    if (!(t->K_rational && t->A() > Q(0))) return std::nullopt;
+    if (!(t->A() > Q(0))) return std::nullopt;
     const QPoint w = t->w_at(Q(1));
-    const Q end = qdot(w, w) - *t->K_rational * *t->K_rational;
-    if (!(end == Q(0)) || t->quad(Q(s0)).sign() != 1 || -t->B() / (Q(2) * t->A()) < Q(1)) return std::nullopt;
+    const Ex end = Ex(qdot(w, w)) - t->K_exact * t->K_exact;
+    if (end.sign() != 0 || t->quad(Q(s0)).sign() != 1 || -t->B() / (Q(2) * t->A()) < Q(1)) return std::nullopt;
     out.critical = true;
   }
   double s = s0, len = 1 - s0;

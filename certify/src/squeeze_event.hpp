@@ -35,8 +35,9 @@ std::optional<ExactSqueeze> exact_squeeze(Prover& pr, const Motion& m, const Sla
 /// 1e-20 short of the squeeze; less where the hole, grown again past a pinch, is no longer that
 /// triangle: there the box certificates take over again). `theta`: where the triangle is largest
 /// at s_end (the witness from there on).
-/// `critical`: the triangle closes exactly at the step's end (r = 0, decided in rationals: a move
-/// closing exactly onto an immobilizing grasp), caged with zero margin there.
+/// `critical`: the triangle closes exactly at the step's end (decided exactly: in rationals for
+/// r = 0, by CORE::Expr for r > 0; a move closing exactly onto an immobilizing grasp), caged with
+/// zero margin there.
 struct TriangleLasts {
   std::array<int, 3> edges{-1, -1, -1};
   double theta = 0;

@@ -147,3 +147,48 @@ TEST_CASE("complete certifier: a closing move 1e-20 short of the exact squeeze i
   }
   CHECK(tried == 2);
 }
+
+TEST_CASE("regression: a move closing exactly onto an immobilizing grasp with r > 0 was not critical under the "
+          "complete criterion's own certificates",
+          "[certify][complete][exact][regression]") {
+  // The 5-5-6 triangle (edges of rational lengths 6, 5, 5, so the discs' centres of its
+  // midpoint grasp, contact + r n / |n|, are rational) with r = 1/10: disc 0 backs off and
+  // returns exactly. The paper's certifier says critical (its oracle here: zero margin at the
+  // end). The triangle's closing value |w(1)|^2 - K^2 with K = sum c_i (h_i + r |N_i|) is zero;
+  // MPFI cannot show it (1/10 is not a binary number), so until 2026-12-21 only r = 0 was decided
+  // and this step was `undecided`; CORE::Expr decides the zero exactly.
+  const char* text = R"({"format": "ics-plan/1", "scene": {"polygon": [[-3, 0], [3, 0], [0, 4]],
+    "disc_radius": "1/10", "object_pose": [0, 0, 0], "discs": [[0, "-0.1"], ["1.58", "2.06"], ["-1.58", "2.06"]],
+    "contact_edges": [0, 1, 2]}, "steps": [{"disc": 0, "to": [0, "-0.6"]}, {"disc": 0, "to": [0, "-0.1"]}]})";
+  const io::PlanSpec plan = io::parse_plan(io::parse_json(text));
+  certify::CertifyOptions paper;
+  paper.criterion = kernel::Criterion::Ics;
+  REQUIRE(certify::certify_plan(plan, paper).verdict == Verdict::Critical);
+  certify::CertifyOptions own;
+  own.criterion = kernel::Criterion::Complete;
+  own.ics_first = false;
+  const certify::Report rep = certify::certify_plan(plan, own);
+  INFO(rep.note);
+  REQUIRE(rep.steps.size() == 2);
+  CHECK(rep.steps[0].verdict == Verdict::Certified);
+  CHECK(rep.steps[1].verdict == Verdict::Critical);
+  CHECK(rep.verdict == Verdict::Critical);
+  CHECK(rep.note.find("closes exactly at the step's end") != std::string::npos);
+  // 1e-10 short: certified; 1e-10 past (into the object): refuted at the squeeze, s = 0.5 /
+  // 0.5000000001 of the step, not at its end.
+  for (const char* y : {"-0.1000000001", "-0.0999999999"}) {
+    io::PlanSpec moved = plan;
+    moved.steps[1].to[1] = io::Number{y, std::stod(y)};
+    const certify::Report r = certify::certify_plan(moved, own);
+    INFO(y << ": " << r.note);
+    REQUIRE(r.steps.size() == 2);
+    if (std::string(y) == "-0.1000000001") {
+      CHECK(r.verdict == Verdict::Certified);
+    } else {
+      CHECK(r.verdict == Verdict::Refuted);
+      REQUIRE(r.steps[1].witness);
+      CHECK(r.steps[1].witness->kind == "squeeze");
+      CHECK(r.steps[1].witness->note.find("0.9999999998") != std::string::npos);
+    }
+  }
+}

@@ -71,6 +71,19 @@ import json,sys; r=json.load(open(sys.argv[1]))
 assert r[\"verdict\"]==\"critical\" and r[\"criterion\"]==\"complete\" and \"paper\" in r[\"note\"]
 assert r[\"arithmetic\"].startswith(\"interval filter\") or r[\"arithmetic\"].startswith(\"exact\")" "$tmp/crit.json"'
 
+# --no-paper-first: the complete criterion's own certificates decide every step. The 5-5-6
+# triangle (rational edge lengths) with r = 1/10 closing exactly onto its midpoint grasp: critical
+# by them too (the triangle's closing value is zero, decided by CORE::Expr), and the note says so;
+# 1e-10 past: refuted at the squeeze, its s shown inside the step (not rounded to 1).
+"$ics" certify "$here/cases/plan-critical-r10.json" --criterion complete --no-paper-first > "$tmp/own.txt"; st=$?
+ok '[ $st -eq 3 ] && grep -q "closes exactly at the step.s end" "$tmp/own.txt" && ! grep -q "paper" "$tmp/own.txt"'
+sed 's/"to": \[0, "-0.1"\]/"to": [0, "-0.0999999999"]/' "$here/cases/plan-critical-r10.json" > "$tmp/past.json"
+"$ics" certify "$tmp/past.json" --criterion complete --no-paper-first > "$tmp/past.txt"; st=$?
+ok '[ $st -eq 1 ] && grep -q "squeeze at s = 0.9999999998" "$tmp/past.txt"'
+# It is a switch of the complete criterion: with the paper's, a usage error (exit 2, one line).
+"$ics" certify "$here/cases/plan-critical-r10.json" --no-paper-first > "$tmp/u.txt" 2> "$tmp/u.err"; st=$?
+ok '[ $st -eq 2 ] && [ $(wc -l < "$tmp/u.err") -eq 1 ] && grep -q "only with the complete criterion" "$tmp/u.err"'
+
 # ics certify --criterion complete: a move inside the complete MaxICS but past the paper's one
 # (the unit triangle, r = 1/10, disc 1 along (0, 1): ICS 0.37564, complete 0.42848).
 cat > "$tmp/r10.json" <<'JSON'

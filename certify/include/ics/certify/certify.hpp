@@ -27,6 +27,9 @@ const char* to_string(Verdict v);
 /// The exit status of `ics certify` for a verdict: 0 certified, 3 critical, 1 refuted,
 /// 4 undecided (2 is invalid input).
 int exit_status(Verdict v);
+/// A step's fraction s for people: 6 significant digits, more where those would round an s inside
+/// the step onto one of its ends (a squeeze at s = 0.9999999998 is not "at s = 1").
+std::string fraction_text(double s);
 /// Certified or critical: caged at every instant (proven).
 inline bool caged(Verdict v) { return v == Verdict::Certified || v == Verdict::Critical; }
 
