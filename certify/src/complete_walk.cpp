@@ -169,8 +169,17 @@ bool prove_first_step(Prover& pr, const Motion& m, Slab& slab, double& witness, 
     slab = start;
     witness = theta0;
     if (prove_step(pr, m, slab, witness, s_fail, s_free, critical)) {
-      *note = std::string("an immobilizing start: the object's hole is proven non-empty from s = ") +
-              (s_free < 1e-8 ? "1e-9" : "1e-6") + " of the first caged step on";
+      const std::string from = s_free < 1e-8 ? "1e-9" : "1e-6";
+      // Below s_free: the triangle of the three contacts, a point at s = 0 (the object's pose).
+      if (const auto edges = triangle_from_point(pr, m, start, s_free, theta0)) {
+        *note = "an immobilizing start: the object's hole is a point at s = 0 of the first caged step, then the "
+                "triangle of the discs' contacts with edges " + std::to_string((*edges)[0]) + ", " +
+                std::to_string((*edges)[1]) + ", " + std::to_string((*edges)[2]) +
+                " of the object, proven not empty up to s = " + from + " (exact), and by the box certificates after";
+        return true;
+      }
+      *note = "an immobilizing start: the object's hole is proven non-empty from s = " + from +
+              " of the first caged step on";
       return true;
     }
   }

@@ -244,4 +244,22 @@ std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const S
   return out;
 }
 
+std::optional<std::array<int, 3>> triangle_from_point(Prover& pr, const Motion& m, const Slab& slab, double s_free,
+                                                      double witness) {
+  const Precision256 precision;
+  pr.new_budget();
+  if (!(s_free > 0)) return std::nullopt;
+  const std::optional<Triangle> t = triangle_at(pr, m, slab, s_free, witness);
+  if (!t) return std::nullopt;
+  // Zero at s = 0 exactly: the triangle is the point where the three contact lines meet.
+  const QPoint w0 = t->w_at(Q(0));
+  if ((Ex(qdot(w0, w0)) - t->K_exact * t->K_exact).sign() != 0) return std::nullopt;
+  // quad(s) = s (A s + B): positive on (0, s_free] (A >= 0 is a squared length).
+  const Q A = t->A(), B = t->B();
+  if (B < Q(0) || !(A * Q(s_free) + B > Q(0))) return std::nullopt;
+  double theta = 0;
+  if (!structure(pr, m, slab, *t, 0.0, s_free, &theta, 6)) return std::nullopt;
+  return t->edges;
+}
+
 }  // namespace ics::certify::complete

@@ -46,4 +46,15 @@ struct TriangleLasts {
 };
 std::optional<TriangleLasts> triangle_lasts(Prover& pr, const Motion& m, const Slab& slab, double s0, double witness);
 
+/// The start of a first step from an immobilizing grasp, where the box certificates prove the
+/// object's part non-empty only from s_free > 0 on (no box shows a point hole): on [0, s_free]
+/// that part is the triangle of three edge contacts (the structure proven on [0, s_free], as for
+/// triangle_lasts), its quadratic exactly zero at s = 0 (a point: the object's pose; decided in
+/// rationals for r = 0, by CORE::Expr for r > 0) and positive on (0, s_free] (quad = s (A s + B):
+/// B >= 0 and A s_free + B > 0, rationals). Then the part is the object's pose at s = 0 and not
+/// empty after it: no gap is left. The edges, or nothing when a link cannot be proven (a start
+/// whose hole is not exactly a point is proven by the boxes from s = 0 on, at rising precision).
+std::optional<std::array<int, 3>> triangle_from_point(Prover& pr, const Motion& m, const Slab& slab, double s_free,
+                                                      double witness);
+
 }  // namespace ics::certify::complete

@@ -577,6 +577,9 @@ TEST_CASE("regression: a move closing exactly onto immobilization was refuted un
   CHECK_FALSE(boxes.by_paper_certifier);
   INFO(boxes.note);
   CHECK(boxes.note.find("closes exactly at the step's end") != std::string::npos);
+  // And it starts from the grasp: a point hole at s = 0, then the triangle, exactly (no gap below
+  // s = 1e-9 of the first step, as the box certificates alone leave).
+  CHECK(boxes.note.find("a point at s = 0 of the first caged step") != std::string::npos);
   // Stopped 1e-9 of the closing move short (2, -1e-9 / 2): certified, not critical.
   io::PlanSpec short_of = plan;
   short_of.steps[1].to[1] = io::Number{"-0.0000000005", -5e-10};

@@ -174,6 +174,9 @@ TEST_CASE("regression: a move closing exactly onto an immobilizing grasp with r 
   CHECK(rep.steps[1].verdict == Verdict::Critical);
   CHECK(rep.verdict == Verdict::Critical);
   CHECK(rep.note.find("closes exactly at the step's end") != std::string::npos);
+  // The first step starts from that grasp: the hole is a point at s = 0 and the triangle after it
+  // (exact); the box certificates alone leave s < 1e-9 unproven (the note said so until then).
+  CHECK(rep.note.find("a point at s = 0 of the first caged step") != std::string::npos);
   // 1e-10 short: certified; 1e-10 past (into the object): refuted at the squeeze, s = 0.5 /
   // 0.5000000001 of the step, not at its end.
   for (const char* y : {"-0.1000000001", "-0.0999999999"}) {

@@ -77,6 +77,8 @@ assert r[\"arithmetic\"].startswith(\"interval filter\") or r[\"arithmetic\"].st
 # 1e-10 past: refuted at the squeeze, its s shown inside the step (not rounded to 1).
 "$ics" certify "$here/cases/plan-critical-r10.json" --criterion complete --no-paper-first > "$tmp/own.txt"; st=$?
 ok '[ $st -eq 3 ] && grep -q "closes exactly at the step.s end" "$tmp/own.txt" && ! grep -q "paper" "$tmp/own.txt"'
+# It starts from that grasp: a point hole at s = 0, then the triangle (exact), no gap left.
+ok 'grep -q "a point at s = 0 of the first caged step" "$tmp/own.txt"'
 sed 's/"to": \[0, "-0.1"\]/"to": [0, "-0.0999999999"]/' "$here/cases/plan-critical-r10.json" > "$tmp/past.json"
 "$ics" certify "$tmp/past.json" --criterion complete --no-paper-first > "$tmp/past.txt"; st=$?
 ok '[ $st -eq 1 ] && grep -q "squeeze at s = 0.9999999998" "$tmp/past.txt"'
