@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
@@ -85,12 +86,14 @@ py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, b
   if (criterion != "ics" && criterion != "complete") throw io::InputError("criterion", "must be 'ics' or 'complete'");
   if (exact) {
     if (digits < 1 || digits > 1000) throw io::InputError("digits", "must be 1 to 1000");
-    // The direction's shortest decimal text, read exactly as `ics maxics --exact --dir` reads it.
+    // The direction's shortest round-trip decimal (as Python's repr writes it), read exactly as
+    // `ics maxics --exact --dir` reads it: the module and the tool given the same doubles decide
+    // the same rational direction. (17 significant digits, as before, is another rational, and
+    // the values differed from the tool's at ~1e-17.)
     auto text = [](double v) {
-      std::ostringstream o;
-      o.precision(17);
-      o << v;
-      return o.str();
+      char buf[32];
+      const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+      return std::string(buf, end);
     };
     ce::ExactMaxIcs r;
     {

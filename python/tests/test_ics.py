@@ -84,8 +84,9 @@ def test_complete_criterion_exactly_certify_and_bracket():
 
 def test_complete_exact_squeeze_located_as_the_tool_has_it():
     # A closing move of the loose pentagon: its hole closes as the triangle of three edge contacts,
-    # a root of a quadratic (30 digits); the module and the tool give the same value (to the
-    # rounding of the direction, which the module normalises in doubles first) and edges.
+    # a root of a quadratic (30 digits); the module and the tool, given the same doubles for the
+    # direction, give the same value in all its digits (the module wrote 17 significant digits, a
+    # different rational from the shortest decimal the tool is given, until 2026-12-21) and edges.
     plan = json.load(open(os.path.join(CASES, "plan-complete-squeeze-located.json")))
     scene = ics.Scene.load(plan["scene"])
     fx, fy = (Fraction(c) for c in plan["scene"]["discs"][0])
@@ -100,7 +101,7 @@ def test_complete_exact_squeeze_located_as_the_tool_has_it():
     finally:
         os.remove(path)
     assert len(m["value"]) >= 30 and list(t["event"]["edges"]) == list(m["event"]["edges"])
-    assert abs(Fraction(t["max_ics"]) - Fraction(m["value"])) < Fraction(1, 10**14) * Fraction(m["value"])
+    assert Fraction(t["max_ics"]) == Fraction(m["value"]), (t["max_ics"], m["value"])
 
 
 def test_plan_with_the_complete_criterion_names_it_and_certifies():
