@@ -267,8 +267,9 @@ void add_certify_commands(CLI::App& app, std::function<int()>& action) {
               "complete criterion: decide every step with its own certificates, without trying the paper's exact "
               "certifier first (an ICS cage is a complete cage): for checking them, and slower");
   c->footer("Exit status: 0 certified, 3 critical (caged with zero margin), 1 refuted (or, with --strict-poses, a "
-            "recorded pose outside the cage), 2 invalid input; with several plans the worst of them (invalid, "
-            "refuted, critical, certified).");
+            "recorded pose outside the cage), 4 undecided (the complete criterion only: neither a cage nor an escape "
+            "could be proven), 2 invalid input; with several plans the worst of them (invalid, refuted, undecided, "
+            "critical, certified).");
   c->callback([o, &action] {
     action = [o] {
       if (o->plans.size() == 1)

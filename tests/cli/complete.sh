@@ -82,6 +82,8 @@ ok 'grep -q "a point at s = 0 of the first caged step" "$tmp/own.txt"'
 sed 's/"to": \[0, "-0.1"\]/"to": [0, "-0.0999999999"]/' "$here/cases/plan-critical-r10.json" > "$tmp/past.json"
 "$ics" certify "$tmp/past.json" --criterion complete --no-paper-first > "$tmp/past.txt"; st=$?
 ok '[ $st -eq 1 ] && grep -q "squeeze at s = 0.9999999998" "$tmp/past.txt"'
+# The help lists every exit status, undecided (4) too (it did not).
+ok '"$ics" certify --help | grep -q "4 undecided"'
 # It is a switch of the complete criterion: with the paper's, a usage error (exit 2, one line).
 "$ics" certify "$here/cases/plan-critical-r10.json" --no-paper-first > "$tmp/u.txt" 2> "$tmp/u.err"; st=$?
 ok '[ $st -eq 2 ] && [ $(wc -l < "$tmp/u.err") -eq 1 ] && grep -q "only with the complete criterion" "$tmp/u.err"'
