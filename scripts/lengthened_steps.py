@@ -9,6 +9,10 @@ witness kind are tallied, with the floating-point check's verdict of that step b
 (the kernel's walk of the reachable orientations, carried from step to step).
 
 Usage: scripts/lengthened_steps.py ICS PLAN.json ... [--factors 1.5,2,3] [--jobs N] [--keep DIR]
+                                  [--no-paper-first]
+
+--no-paper-first is passed to `ics certify`: the complete criterion's own certificates decide every
+step (without it, a step the paper's certifier shows caged is decided by that).
 """
 import argparse
 import collections
@@ -48,9 +52,9 @@ def lengthened(plan, factors):
         pos[k] = to
 
 
-def certify(ics, path):
+def certify(ics, path, extra=()):
     t0 = time.monotonic()
-    r = subprocess.run([ics, "certify", path, "--json", "--fp"], capture_output=True, text=True, timeout=1800)
+    r = subprocess.run([ics, "certify", path, "--json", "--fp", *extra], capture_output=True, text=True, timeout=1800)
     seconds = time.monotonic() - t0
     try:
         rep = json.loads(r.stdout)
@@ -69,6 +73,8 @@ def main():
     ap.add_argument("--factors", default="1.5,2,3")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--keep", help="write the lengthened plans here (else a temporary directory)")
+    ap.add_argument("--no-paper-first", action="store_true",
+                    help="pass --no-paper-first to ics certify (the complete criterion's own certificates only)")
     a = ap.parse_args()
     factors = [Fraction(x) for x in a.factors.split(",")]
     out_dir = a.keep or tempfile.mkdtemp(prefix="lengthened-")
@@ -87,7 +93,7 @@ def main():
     per_plan = collections.defaultdict(collections.Counter)
     seconds = []
     with ThreadPoolExecutor(a.jobs) as ex:
-        for (name, i, f, p), r in zip(jobs, ex.map(lambda j: certify(a.ics, j[3]), jobs)):
+        for (name, i, f, p), r in zip(jobs, ex.map(lambda j: certify(a.ics, j[3], ("--no-paper-first",) if a.no_paper_first else ()), jobs)):
             key = (r["verdict"], r["kind"], r["fp"])
             tally[key] += 1
             per_plan[name][r["verdict"]] += 1
