@@ -325,32 +325,23 @@ bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<Feat
         sup.push_back({i, normals[e], 0.0});
         return true;
       };
-      // Vertices: from vertex idx (or edge idx's two ends) both ways while near (`|`: both ends
-      // are tested and recorded).
-      int lo_v = idx, hi_v = vertex ? idx : (idx + 1) % n;
-      if (vertex ? near_vertex(idx) : (near_vertex(lo_v) | near_vertex(hi_v))) {
+      // From the run [lo, hi] both ways while `near` holds (and records).
+      auto extend = [n](int lo, int hi, const auto& near) {
         for (int k = 1; k < n; ++k) {
-          lo_v = (lo_v + n - 1) % n;
-          if (lo_v == hi_v || !near_vertex(lo_v)) break;
+          lo = (lo + n - 1) % n;
+          if (lo == hi || !near(lo)) break;
         }
         for (int k = 1; k < n; ++k) {
-          hi_v = (hi_v + 1) % n;
-          if (hi_v == lo_v || !near_vertex(hi_v)) break;
+          hi = (hi + 1) % n;
+          if (hi == lo || !near(hi)) break;
         }
-      }
-      // Edges: from edge idx (or vertex idx's two edges) both ways while near.
-      int lo_e = vertex ? (idx + n - 1) % n : idx, hi_e = idx;
-      const bool any = vertex ? (near_line(lo_e) | near_line(hi_e)) : near_line(idx);
-      if (any) {
-        for (int k = 1; k < n; ++k) {
-          lo_e = (lo_e + n - 1) % n;
-          if (lo_e == hi_e || !near_line(lo_e)) break;
-        }
-        for (int k = 1; k < n; ++k) {
-          hi_e = (hi_e + 1) % n;
-          if (hi_e == lo_e || !near_line(hi_e)) break;
-        }
-      }
+      };
+      // Vertices: from vertex idx, or edge idx's two ends (`|`: both are tested and recorded).
+      const int v_lo = idx, v_hi = vertex ? idx : (idx + 1) % n;
+      if (vertex ? near_vertex(idx) : (near_vertex(v_lo) | near_vertex(v_hi))) extend(v_lo, v_hi, near_vertex);
+      // Edge lines: from edge idx, or vertex idx's two edges.
+      const int e_lo = vertex ? (idx + n - 1) % n : idx, e_hi = idx;
+      if (vertex ? (near_line(e_lo) | near_line(e_hi)) : near_line(idx)) extend(e_lo, e_hi, near_line);
     } else {
       if (d > 0)
         for (int v = 0; v < n; ++v) {
