@@ -8,6 +8,7 @@
 #include "ics/io/error.hpp"
 #include "ics/io/scene_io.hpp"
 #include "ics/kernel/escape.hpp"
+#include "ics/planner/scene_cage.hpp"
 
 namespace ics::apps {
 using namespace ics::figures;
@@ -21,11 +22,9 @@ std::string file_name(const std::string& path) {
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
 
-k::Scene load_scene_for_complete(const std::string& path) {
-  const io::SceneSpec spec = io::load_scene(path);
-  k::Scene s = io::to_kernel(spec);
-  if (auto e = k::validate_polygon(s.polygon)) throw io::InputError(e->field, e->message);
-  return s;
+/// The scene in its frame: the complete criterion decides the scene as written wherever it sits.
+planner::FramedScene load_scene_for_complete(const std::string& path) {
+  return planner::framed_scene(io::load_scene(path));
 }
 
 json contacts_json(const std::vector<k::FeatureContact>& cs) {
@@ -74,8 +73,7 @@ void require_usable(const k::CompleteCage& c) {
 }
 
 int run_caged(const std::string& path, bool as_json) {
-  const k::Scene s = load_scene_for_complete(path);
-  const k::CompleteCage c = k::caged(s);
+  const k::CompleteCage c = planner::caged(load_scene_for_complete(path));
   require_usable(c);
   if (as_json) {
     print_json(cage_json(c));
@@ -94,8 +92,9 @@ int run_caged(const std::string& path, bool as_json) {
 }
 
 int run_escape(const std::string& path, bool as_json, const std::string& svg, bool force) {
-  const k::Scene s = load_scene_for_complete(path);
-  const k::EscapePath e = k::escape_path(s);
+  const planner::FramedScene scene = load_scene_for_complete(path);
+  const k::Scene& s = scene.world;
+  const k::EscapePath e = planner::escape_path(scene);
   require_usable(e.cage);
   if (!svg.empty() && e.status == k::EscapeStatus::Found)
     write_output(svg, escape_picture(s, e, file_name(path) + ": escape path (complete criterion)").str(), force, {path});
@@ -128,13 +127,14 @@ int run_escape(const std::string& path, bool as_json, const std::string& svg, bo
 
 int run_capture_region(const std::string& path, const std::string& fixed, const std::string& svg, int grid, bool as_json,
                        bool force) {
-  const k::Scene s = load_scene_for_complete(path);
+  const planner::FramedScene scene = load_scene_for_complete(path);
+  const k::Scene& s = scene.world;
   const auto ij = parse_tuple(fixed, 2, "--fixed");
   const int i = static_cast<int>(ij[0]), j = static_cast<int>(ij[1]);
   if (ij[0] != i || ij[1] != j || i < 0 || j < 0 || i > 2 || j > 2 || i == j)
     throw UsageError("--fixed: expected two different discs among 0, 1, 2, got \"" + fixed + "\"");
   if (grid < 4 || grid > 1000) throw UsageError("--grid: expected 4 to 1000 cells per side, got " + std::to_string(grid));
-  const CaptureRegion r = capture_region(s, i, j, grid);
+  const CaptureRegion r = capture_region(scene, i, j, grid);
   char caption[200];
   std::snprintf(caption, sizeof caption, "%s: where disc %d cages the object (discs %d, %d fixed; complete criterion)",
                 file_name(path).c_str(), r.free_disc, i, j);

@@ -4,7 +4,7 @@ find_library(GMP_LIBRARY gmp REQUIRED)
 find_library(GMPXX_LIBRARY gmpxx REQUIRED)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 add_library(ics_planner src/types.cpp src/frame.cpp src/grasp.cpp src/approach.cpp src/moves.cpp src/rigid_cycle.cpp
-            src/complete_moves.cpp src/manipulation.cpp src/plan_check.cpp)
+            src/complete_moves.cpp src/manipulation.cpp src/plan_check.cpp src/scene_cage.cpp)
 add_library(ics::planner ALIAS ics_planner)
 target_include_directories(ics_planner PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:include>)

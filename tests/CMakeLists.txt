@@ -61,6 +61,8 @@ set_tests_properties(cli_figures_render PROPERTIES TIMEOUT 600)
 add_test(NAME cli_schemas COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/schemas.sh $<TARGET_FILE:ics> ${CMAKE_SOURCE_DIR})
 add_test(NAME cli_complete_criterion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/complete.sh $<TARGET_FILE:ics>
          ${CMAKE_SOURCE_DIR}/data)
+add_test(NAME cli_complete_in_scene_frame COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/complete_frame.sh $<TARGET_FILE:ics>
+         ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
 add_test(NAME cli_batch_certify COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch.sh $<TARGET_FILE:ics>
          ${CMAKE_CURRENT_SOURCE_DIR}/cli/cases)
 # The installed package, used by a separate project (off in the sanitizer build: the consumer

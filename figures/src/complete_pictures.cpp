@@ -90,7 +90,8 @@ Svg escape_picture(const k::Scene& s, const k::EscapePath& path, const std::stri
   return svg;
 }
 
-CaptureRegion capture_region(const k::Scene& s, int fi, int fj, int n) {
+CaptureRegion capture_region(const planner::FramedScene& scene, int fi, int fj, int n) {
+  const k::Scene& s = scene.local;
   CaptureRegion out;
   out.free_disc = 3 - fi - fj;
   out.n = n;
@@ -113,6 +114,10 @@ CaptureRegion capture_region(const k::Scene& s, int fi, int fj, int n) {
       st = c.status == k::CompleteStatus::Collides ? 'o' : c.caged() ? 'c' : 'e';
       out.caged += st == 'c';
     }
+  const double scale = scene.frame.scale();
+  out.x0 = scene.frame.origin()[0].value + scale * out.x0;
+  out.y0 = scene.frame.origin()[1].value + scale * out.y0;
+  out.cell *= scale;
   return out;
 }
 

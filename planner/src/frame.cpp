@@ -218,7 +218,15 @@ kernel::Scene PlanFrame::local_scene(const io::SceneSpec& spec) const {
 
 kernel::Scene checked_local_scene(const io::SceneSpec& spec, const PlanFrame& frame, double relative_tolerance) {
   const kernel::Scene s = frame.local_scene(spec);
-  if (auto e = kernel::validate_scene(s, relative_tolerance)) throw io::InputError(e->field, e->message);
+  // Validated at the scene's scale (a power of two: the same numbers up to their exponents, the
+  // same decisions), so that an overlap is reported in the scene's units, not the frame's.
+  kernel::Scene scaled = s;
+  const double k = frame.scale();
+  for (Vec2& v : scaled.polygon) v *= k;
+  for (Vec2& q : scaled.discs) q *= k;
+  scaled.disc_radius *= k;
+  scaled.object_pose.x *= k, scaled.object_pose.y *= k;
+  if (auto e = kernel::validate_scene(scaled, relative_tolerance)) throw io::InputError(e->field, e->message);
   return s;
 }
 

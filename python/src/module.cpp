@@ -24,6 +24,7 @@
 #include "ics/planner/frame.hpp"
 #include "ics/planner/grasp.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "ics/planner/scene_cage.hpp"
 
 namespace py = pybind11;
 namespace k = ics::kernel;
@@ -172,11 +173,11 @@ py::dict curves(const PyScene& s, int disc, std::pair<double, double> dir_in, in
 }
 
 py::dict caged(const PyScene& s) {
-  const k::Scene scene = io::to_kernel(s.spec);
+  const pl::FramedScene scene = pl::framed_scene(s.spec);  // as `ics caged`: in the scene's frame
   k::CompleteCage c;
   {
     py::gil_scoped_release release;
-    c = k::caged(scene);
+    c = pl::caged(scene);
   }
   if (c.status == k::CompleteStatus::InvalidInput) throw io::InputError("scene", c.message);
   if (c.status == k::CompleteStatus::Collides) throw io::InputError("discs", c.message);
@@ -184,11 +185,11 @@ py::dict caged(const PyScene& s) {
 }
 
 py::dict escape(const PyScene& s) {
-  const k::Scene scene = io::to_kernel(s.spec);
+  const pl::FramedScene scene = pl::framed_scene(s.spec);
   k::EscapePath e;
   {
     py::gil_scoped_release release;
-    e = k::escape_path(scene);
+    e = pl::escape_path(scene);
   }
   if (e.status == k::EscapeStatus::InvalidInput) throw io::InputError("scene", e.message);
   if (e.status == k::EscapeStatus::Collides) throw io::InputError("discs", e.message);

@@ -151,6 +151,16 @@ def test_caged_and_escape():
     assert list(e["path"][0]) == [0.3, -0.2, 0.25]
 
 
+def test_caged_decides_the_scene_as_written_far_away():
+    # Regression: in world doubles a scene 1e6 away at scale 1e-3 was caged within its rounding;
+    # as written (the tool's `caged`, in the scene's frame) it escapes. The module decides as the tool.
+    far = os.path.join(CASES, "far-small-escapes.json")
+    c = ics.Scene.load(far).caged()
+    tool = tool_json("caged", far)
+    assert not c["caged"] and c["lower"]["kind"] == "opening" == tool["lower"]["kind"]
+    assert c["lower"]["theta"] == tool["lower"]["theta"] and c["interval"] == tuple(tool["interval"])
+
+
 def test_grasps_plan_certify_save():
     g = ics.grasps(os.path.join(DATA, "pentagon-loose.json"), top=3)
     assert 1 <= len(g) <= 3 and len(g[0]["edges"]) == 3

@@ -1,12 +1,13 @@
 """An independent check of an escape path (point-in-polygon and segment distances, 2000 samples
-per segment): no pose after the first leg overlaps a disc, and the path ends three diameters
-away. Usage: check_path.py SCENE.json POSES.json [--from-second]."""
+per segment, or --samples N): no pose after the first leg overlaps a disc, and the path ends three
+diameters away. Usage: check_path.py SCENE.json POSES.json [--from-second] [--samples N]."""
 import json
 import math
 import sys
 
 scene, poses = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
 first = 1 if "--from-second" in sys.argv else 0  # the first leg may leave a contact
+samples = int(sys.argv[sys.argv.index("--samples") + 1]) if "--samples" in sys.argv else 2000
 P = [tuple(map(float, v)) for v in scene["polygon"]]
 r = float(scene["disc_radius"])
 Q = [tuple(map(float, q)) for q in scene["discs"]]
@@ -31,8 +32,8 @@ def dist(W, q):
 
 worst = 1e300
 for a, b in zip(poses[first:], poses[first + 1:]):
-    for k in range(0, 2001):
-        p = [a[i] + k / 2000 * (b[i] - a[i]) for i in range(3)]
+    for k in range(0, samples + 1):
+        p = [a[i] + k / samples * (b[i] - a[i]) for i in range(3)]
         worst = min(worst, min(dist(placed(p), q) - r for q in Q))
 cen = lambda p: [sum(v[i] for v in placed(p)) / len(P) for i in range(2)]
 d = max(math.dist(u, v) for u in P for v in P)

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ics/kernel/escape.hpp"
+#include "ics/planner/scene_cage.hpp"
 #include "ics/figures/svg.hpp"
 
 namespace ics::figures {
@@ -20,7 +21,8 @@ struct CaptureRegion {
   std::vector<char> state;           ///< 'c' caged, 'e' escapes, 'o' overlaps the object; row-major from y0
   long caged = 0;
 };
-CaptureRegion capture_region(const kernel::Scene& scene, int fixed_i, int fixed_j, int n);
+/// Decided in the scene's frame (as `ics caged`), the grid reported in the scene's coordinates.
+CaptureRegion capture_region(const planner::FramedScene& scene, int fixed_i, int fixed_j, int n);
 Svg capture_region_picture(const kernel::Scene& scene, const CaptureRegion& region, const std::string& caption);
 
 }  // namespace ics::figures
