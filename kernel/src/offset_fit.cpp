@@ -336,12 +336,17 @@ bool OffsetSolver::optimal(const Vec2& u, double f, double tau, std::vector<Feat
           if (hi == lo || !near(hi)) break;
         }
       };
-      // Vertices: from vertex idx, or edge idx's two ends (`|`: both are tested and recorded).
+      // Vertices: from vertex idx, or edge idx's two ends (both tested: each records itself).
+      auto either = [](auto& near, int a, int b) {
+        const bool at_a = near(a);
+        const bool at_b = near(b);
+        return at_a || at_b;
+      };
       const int v_lo = idx, v_hi = vertex ? idx : (idx + 1) % n;
-      if (vertex ? near_vertex(idx) : (near_vertex(v_lo) | near_vertex(v_hi))) extend(v_lo, v_hi, near_vertex);
+      if (vertex ? near_vertex(idx) : either(near_vertex, v_lo, v_hi)) extend(v_lo, v_hi, near_vertex);
       // Edge lines: from edge idx, or vertex idx's two edges.
       const int e_lo = vertex ? (idx + n - 1) % n : idx, e_hi = idx;
-      if (vertex ? (near_line(e_lo) | near_line(e_hi)) : near_line(idx)) extend(e_lo, e_hi, near_line);
+      if (vertex ? either(near_line, e_lo, e_hi) : near_line(idx)) extend(e_lo, e_hi, near_line);
     } else {
       if (d > 0)
         for (int v = 0; v < n; ++v) {

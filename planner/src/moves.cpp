@@ -12,8 +12,6 @@ namespace ics::planner {
 namespace k = ics::kernel;
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 /// Largest x in [0, hi] with pred(x), assuming pred holds below some threshold and fails above.
 double bisect_max(double hi, double rel_tol, const std::function<bool(double)>& pred) {
   if (!(hi > 0)) return 0.0;
@@ -269,7 +267,6 @@ Status append_corrections(Plan& plan, Scene& st, const std::array<double, 3>& at
         if (m.status != k::MaxIcsStatus::Ok || m.allowed <= eps) continue;
         to = st.discs[i] + (m.allowed * (1 - o.safety) / dist) * (target[i] - st.discs[i]);
       }
-      to = to;
       st.discs[i] = to;
       plan.steps.push_back({i, to, "rotate: correct disc " + std::to_string(i) + " along its edge", pose, false});
       moved = true;
