@@ -215,7 +215,7 @@ struct ScanEnd {
 /// separates (pair margin reaches zero), for at most `limit` radians. The pairs' first zero is
 /// found in closed form, the jam margin's by walk_jam up to it.
 ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit, double tol_jam, double tol_pair,
-             int* evaluations) {
+             int* evaluations, complete_detail::SecantCheck check) {
   ScanEnd out;
   double t_pair = INFINITY;
   int pair = -1;
@@ -224,7 +224,11 @@ ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit
     if (t < t_pair) t_pair = t, pair = k;
   }
   const double end = std::min(t_pair, limit);
-  const complete_detail::JamWalk w = complete_detail::walk_jam(sl, theta0, sigma, end, 0.0, tol_jam, 1.0, evaluations);
+  // Covered: the walk starts at the object's orientation, often near the peak of its hole, where
+  // a secant step can land past a jam band in the next hole (a hexagon's interval was reported
+  // 1.5 rad too wide, across a band 0.11 deep).
+  const complete_detail::JamWalk w = complete_detail::walk_jam(sl, theta0, sigma, end, 0.0, tol_jam, 1.0, evaluations,
+                                                               nullptr, check);
   if (std::isfinite(w.t)) {
     out.end.kind = HoleEnd::Kind::Jam;
     out.end.theta = theta0 + sigma * w.t;
@@ -287,7 +291,8 @@ double scene_rounding(const Scene& scene) {
 namespace {
 /// The object's orientation interval of the hole around theta0 and the kind of its ends (the
 /// translation matters only with check_hole: the object must then be in the hole).
-CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, double tol, double crit, bool check_hole);
+CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, double tol, double crit, bool check_hole,
+                                  complete_detail::SecantCheck check);
 }  // namespace
 
 CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
@@ -311,7 +316,7 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options) {
     out.message = "a disc overlaps the object at its pose";
     return out;
   }
-  return orientation_interval(sl, theta0, tol, crit, true);
+  return orientation_interval(sl, theta0, tol, crit, true, complete_detail::SecantCheck::Covered);
 }
 
 CompleteCage hole_interval(const Scene& scene, double theta, const CompleteOptions& options) {
@@ -323,11 +328,13 @@ CompleteCage hole_interval(const Scene& scene, double theta, const CompleteOptio
   const CompleteSlices sl(scene);
   const double d = sl.diameter(), rounding = scene_rounding(scene);
   return orientation_interval(sl, theta, std::max(options.contact_tolerance * d, rounding),
-                              std::max(options.critical_tolerance * d, rounding), false);
+                              std::max(options.critical_tolerance * d, rounding), false,
+                              complete_detail::SecantCheck::Sampled);
 }
 
 namespace {
-CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, double tol, double crit, bool check_hole) {
+CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, double tol, double crit, bool check_hole,
+                                  complete_detail::SecantCheck check) {
   CompleteCage out;
   out.status = CompleteStatus::Escapes;
   out.lo = out.hi = theta0;
@@ -355,14 +362,14 @@ CompleteCage orientation_interval(const CompleteSlices& sl, double theta0, doubl
     return out;
   }
   const double two_pi = 2 * M_PI;
-  const ScanEnd up = scan(sl, theta0, +1, two_pi, tol, crit, &out.evaluations);
+  const ScanEnd up = scan(sl, theta0, +1, two_pi, tol, crit, &out.evaluations, check);
   ScanEnd down;
   if (up.end.kind == HoleEnd::Kind::None) {
     out.whole_circle = true;
     down = up;
     down.end.theta = theta0 - two_pi;
   } else {
-    down = scan(sl, theta0, -1, two_pi - (up.end.theta - theta0), tol, crit, &out.evaluations);
+    down = scan(sl, theta0, -1, two_pi - (up.end.theta - theta0), tol, crit, &out.evaluations, check);
   }
   out.lo = down.end.theta, out.hi = up.end.theta;
   out.lower = down.end, out.upper = up.end;

@@ -93,8 +93,13 @@ struct JamWalk {
 /// docs/math.md; the exact path does not rely on it.
 /// `start`, when set, is a fit at (or near) `from` whose basis the first probe tries (a walk
 /// that goes on where another stopped: a cold fit costs ~13 warm ones).
+/// `check`: how a secant step's crossing is made the first one (jam_walk.cpp): Sampled (three
+/// samples before it past 32 Lipschitz steps: the motion walks, calibrated on it) or Covered
+/// (Lipschitz steps cover the way to it: the static test, whose walks start at a hole's peak).
+enum class SecantCheck { Sampled, Covered };
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
-                 double sign, int* evaluations, const FitHint* start = nullptr);
+                 double sign, int* evaluations, const FitHint* start = nullptr,
+                 SecantCheck check = SecantCheck::Sampled);
 
 /// The same walk on max(jam margin of `first`, jam margin of `second`) (sign +1): the first
 /// orientation where both configurations are jammed to below the level. For a step of one disc

@@ -48,7 +48,7 @@ struct JointField {
 
 template <class Field>
 JamWalk walk_field(Field& field, double from, double sigma, double length, double level, double eta, double sign,
-                   int* evaluations) {
+                   int* evaluations, SecantCheck check = SecantCheck::Sampled) {
   JamWalk w;
   const double lj = std::max(field.lipschitz(), 1e-300);
   auto g = [&](double t, OffsetFit* fit) {
@@ -83,12 +83,33 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
   // A secant probe far past the Lipschitz step brackets a crossing, not necessarily the first:
   // near a hole's peak the secant slope is small and the probe can land past a whole jam band
   // and the next hole (a pentagon's hole interval was reported across a band 0.02 deep and
-  // 0.47 rad wide, merged with the next hole). The crossing found is checked against samples
-  // before it (3 per bracket, where the probe went past 32 Lipschitz steps: about 20% more
-  // evaluations on the benchmark's pool, against 70% for 7 samples past 4 steps), and the
-  // bracket moved to the first sample at or below the level.
+  // 0.47 rad wide, merged with the next hole). SecantCheck::Sampled checks the crossing found
+  // against samples before it (3 per bracket, where the probe went past 32 Lipschitz steps:
+  // about 20% more evaluations on the benchmark's pool, against 70% for 7 samples past 4 steps),
+  // and moves the bracket to the first sample at or below the level. That missed a hexagon's
+  // band 0.11 deep: its caged test, starting at the symmetric peak of its hole, jumped 2 rad and
+  // reported the next hole's end. SecantCheck::Covered makes the crossing the first one past a:
+  // [a, crossing) is covered by Lipschitz steps (a point x with g(x) - level = w has no crossing
+  // within w / L of it) up to the last eta / L before the crossing, where g is within 2 eta of the
+  // level (the tolerance of every crossing); the secant still saves the steps' slow approach to
+  // the crossing itself.
   auto first_of = [&](double a, double fa, double b, double fb, OffsetFit fit_b) {
     JamWalk found_w = bracketed(a, fa, b, fb, fit_b);
+    if (check == SecantCheck::Covered) {
+      const double tail = std::max(eta, 1e-15 * (1 + std::abs(level))) / lj;
+      double x = a, vx = fa;
+      for (int i = 0; i < 100000; ++i) {
+        const double step = (vx - level) / lj;
+        if (x + step >= found_w.t - tail) break;
+        x += step;
+        OffsetFit fx;
+        vx = g(x, &fx);
+        // Above the level on [x - step, x) (one Lipschitz step from a point above it): x is
+        // where the margin first comes within eta of the level.
+        if (vx - level <= eta) return found(x, vx, fx);
+      }
+      return found_w;
+    }
     for (int round = 0; round < 8; ++round) {
       const double c = found_w.t;
       if ((c - a) * lj <= 32 * (fa - level)) break;  // within 32 Lipschitz steps of a: near enough
@@ -173,9 +194,9 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
 }  // namespace
 
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
-                 double sign, int* evaluations, const FitHint* start) {
+                 double sign, int* evaluations, const FitHint* start, SecantCheck check) {
   SliceField field{sl, start ? *start : FitHint{}, {}};
-  return walk_field(field, from, sigma, length, level, eta, sign, evaluations);
+  return walk_field(field, from, sigma, length, level, eta, sign, evaluations, check);
 }
 
 JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,

@@ -417,6 +417,49 @@ TEST_CASE("regression: the hole interval's scan jumped over a jam band and merge
   }
 }
 
+TEST_CASE("regression: the caged test's scan from the peak of a hole jumped a band 0.11 deep into the next hole",
+          "[complete][regression]") {
+  // A loose hexagon grasp (r = 0.05; a new-user sweep, 2026-12-21): holes at [-2.018, -1.13] and
+  // [-0.4705, 0.4705] with a band between them 0.11 deep. The object's orientation 0 is the exact
+  // peak of its hole (the scene is symmetric there), the walk's secant probe jumped 2 rad, and its
+  // three samples before the crossing all missed the band: `caged` reported [-2.018, 0.470]. The
+  // complete MaxICS of disc 0 along (0.995, 0.097) then ended where the other hole shrinks to
+  // nothing (0.2426), below the paper's MaxICS (0.3011): the soundness property failed.
+  kernel::Scene s;
+  s.polygon = {{-0.87251141994461434, 0.48517540435227041}, {-0.83950328714345668, -0.046811446805016213},
+               {0.1016488867989567, -0.82454196273251179},   {0.77329803686945719, -0.071718910357807211},
+               {0.83709258677443166, 0.0024768012996872479}, {0.37722090999547259, 0.92521784630146087}};
+  s.disc_radius = 0.05;
+  s.object_pose = {0, 0, 0};
+  s.contact_edges = {1, 4, 5};
+  s.discs = {Vec2(-0.52526349071960854, -0.47578478613814762), Vec2(0.7250819116209346, 0.52261835479081198),
+             Vec2(-0.2516836157150521, 0.88263241350903932)};
+  const kernel::CompleteCage c = kernel::caged(s);
+  REQUIRE(c.caged());
+  // Oracles: the jam margin on a grid of the interval (no common point inside it) and past each
+  // end (a jam there); the paper's feasible arc of the triangle slices, in closed form (its
+  // enclosure holds: the ICS is the object's component here).
+  const kernel::CompleteSlices sl(s);
+  double least = INFINITY;
+  for (int i = 0; i <= 2000; ++i) least = std::min(least, sl.jam_margin(c.lo + (c.hi - c.lo) * i / 2000));
+  CHECK(least > -1e-9);
+  CHECK(sl.jam_margin(c.lo - 1e-3) < 0);
+  CHECK(sl.jam_margin(c.hi + 1e-3) < 0);
+  CHECK(sl.jam_margin(-0.8) < -0.09);  // the band the scan jumped
+  const auto frame = kernel::make_cage_frame(s);
+  REQUIRE(frame);
+  const kernel::EnclosureCheck ics = kernel::check_enclosure(kernel::cage_family(*frame, s.discs), 0.0);
+  REQUIRE(ics.caged());
+  CHECK(c.lo == Approx(ics.arc.centre - ics.arc.half_width).margin(1e-6));
+  CHECK(c.hi == Approx(ics.arc.centre + ics.arc.half_width).margin(1e-6));
+  const Vec2 dir(0.9952558571796668, 0.097292233757719046);
+  const kernel::MaxIcsResult paper = kernel::max_ics(s, 0, dir);
+  const kernel::CompleteMaxIcs complete = kernel::max_ics_complete(s, 0, dir);
+  REQUIRE(paper.status == kernel::MaxIcsStatus::Ok);
+  REQUIRE(complete.status == kernel::MaxIcsStatus::Ok);
+  CHECK(complete.max_ics >= paper.max_ics - 1e-9 * kernel::diameter(s.polygon));
+}
+
 TEST_CASE("regression: a reachable hole that vanished while another lived on was dropped, not a squeeze",
           "[complete][regression]") {
   // A nonagon (r = 50, 1e6 from the origin, here about its vertex mean) before the closing move of

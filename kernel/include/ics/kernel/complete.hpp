@@ -113,7 +113,11 @@ CompleteCage caged(const Scene& scene, const CompleteOptions& options = {});
 
 /// The orientation interval of the hole at orientation theta, whatever the object's translation
 /// (the complete test without its collision and in-hole checks): for following a hole the object
-/// may have been pushed around in, and for proposing certificates to the exact certifier.
+/// may have been pushed around in, and for proposing certificates to the exact certifier. Its
+/// scan checks secant steps by samples only (as the motion walks do; `caged` covers them with
+/// Lipschitz steps): the interval may reach across a jam band into a neighbouring hole, still
+/// bounded by jams (a valid slab for a proof, which is what the certifier needs; the certifier's
+/// regression tests lost proofs with the covered scan).
 CompleteCage hole_interval(const Scene& scene, double theta, const CompleteOptions& options = {});
 
 /// The slice functions of a configuration, for tests and pictures: in the frame where the
