@@ -149,10 +149,16 @@ void Svg::axes(const std::string& xlabel, const std::string& ylabel) {
   body_ << "<rect x=\"" << f(m_) << "\" y=\"" << f(m_) << "\" width=\"" << f(w_ - m_ - mr_) << "\" height=\""
         << f(h_ - 2 * m_) << "\" data-ticks=\"" << xt.size() << "," << yt.size() << "\" style=\"fill:none;" << ax << "\"/>\n";
   const std::vector<std::string> xl = tick_labels(xt), yl = tick_labels(yt);
+  // Every k-th x label where they would run into each other (1e6 away at a small scale each
+  // carries ten digits): about 7 px a character at 12 px, and a gap.
+  size_t widest = 0;
+  for (const auto& l : xl) widest = std::max(widest, l.size());
+  const double spacing = xt.size() > 1 ? std::abs(px(xt[1]) - px(xt[0])) : 1e9;
+  const size_t every = std::max<size_t>(1, static_cast<size_t>(std::ceil((7.0 * widest + 10) / spacing)));
   for (size_t i = 0; i < xt.size(); ++i) {
     body_ << "<line x1=\"" << f(px(xt[i])) << "\" y1=\"" << f(h_ - m_) << "\" x2=\"" << f(px(xt[i])) << "\" y2=\""
           << f(h_ - m_ + 5) << "\" style=\"" << ax << "\"/>\n";
-    text_px(px(xt[i]), h_ - m_ + 19, xl[i], "font-size:12px;text-anchor:middle");
+    if (i % every == 0) text_px(px(xt[i]), h_ - m_ + 19, xl[i], "font-size:12px;text-anchor:middle");
   }
   for (size_t i = 0; i < yt.size(); ++i) {
     body_ << "<line x1=\"" << f(m_ - 5) << "\" y1=\"" << f(py(yt[i])) << "\" x2=\"" << f(m_) << "\" y2=\"" << f(py(yt[i]))
