@@ -264,33 +264,48 @@ EscapePath escape_path(const Scene& scene, const EscapeOptions& options) {
   std::vector<Waypoint> w{{Vec2::Zero(), theta0}};
   bool built = false;
   if (out.cage.reason == EscapeReason::Opening) {
-    const bool upper = out.cage.upper.kind == HoleEnd::Kind::Opening;
-    const HoleEnd& e = upper ? out.cage.upper : out.cage.lower;
-    const double sigma = upper ? 1.0 : -1.0;
-    // Past the opening: where both the hole's centre and the gap have the most room.
-    double theta_x = NAN, room = 0;
-    int evaluations = 0;
-    for (double delta : {1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3}) {
-      const double t = e.theta + sigma * delta;
-      // Past the opening the fit's minimiser may rest on two discs only and lie inside the third:
-      // the centre must be free, and the jam margin not dip far below it on the way there.
-      Vec2 c = Vec2::Zero();
-      if (!b.centre(t, &c)) break;
-      const double here = std::min(-sl.pair_margin(e.i, e.j, t), sl.clearance(c, t));
-      if (!(here > room)) continue;
-      const auto walk = complete_detail::walk_jam(sl, e.theta, sigma, delta, std::max(b.need, 0.25 * here), 0.0, 1.0,
-                                                  &evaluations);
-      if (!std::isfinite(walk.t)) room = here, theta_x = t;
-    }
-    Vec2 c0 = Vec2::Zero(), cx = Vec2::Zero();
-    if (std::isfinite(theta_x) && b.centre(theta0, &c0) && b.centre(theta_x, &cx)) {
-      // To the centre of the hole: straight, or by a grid search of the slice.
-      bool to_centre = b.ok(w[0], {c0, theta0});
-      if (to_centre) w.push_back({c0, theta0});
-      for (int n : {256, 1024})
-        if (!to_centre) to_centre = b.grid(theta0, Vec2::Zero(), n, w, &c0);
-      built = to_centre;
-      built = built && b.follow(theta0, c0, theta_x, cx, 0, w) && b.leave(theta_x, cx, e.i, e.j, w);
+    // Through an opening end: the upper one first, then the lower one when both open.
+    std::vector<bool> ends;
+    if (out.cage.upper.kind == HoleEnd::Kind::Opening) ends.push_back(true);
+    if (out.cage.lower.kind == HoleEnd::Kind::Opening) ends.push_back(false);
+    for (const bool upper : ends) {
+      if (built) break;
+      w.erase(w.begin() + 1, w.end());
+      const HoleEnd& e = upper ? out.cage.upper : out.cage.lower;
+      const double sigma = upper ? 1.0 : -1.0;
+      // Past the opening: where both the hole's centre and the gap have the most room first, then
+      // the others (a sliver triangle whose hole opens 0.03 rad below and 0.05 above its pose was
+      // "not found": the hole's centre, followed to the roomiest orientation past either end,
+      // met a disc).
+      std::vector<std::pair<double, double>> past;  // (room, theta)
+      int evaluations = 0;
+      for (double delta : {1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 0.1, 0.3}) {
+        const double t = e.theta + sigma * delta;
+        // Past the opening the fit's minimiser may rest on two discs only and lie inside the third:
+        // the centre must be free, and the jam margin not dip far below it on the way there.
+        Vec2 c = Vec2::Zero();
+        if (!b.centre(t, &c)) break;
+        const double here = std::min(-sl.pair_margin(e.i, e.j, t), sl.clearance(c, t));
+        if (!(here > 0)) continue;
+        const auto walk = complete_detail::walk_jam(sl, e.theta, sigma, delta, std::max(b.need, 0.25 * here), 0.0, 1.0,
+                                                    &evaluations);
+        if (!std::isfinite(walk.t)) past.push_back({here, t});
+      }
+      std::sort(past.begin(), past.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+      Vec2 c0 = Vec2::Zero();
+      if (!b.centre(theta0, &c0)) continue;
+      for (const auto& [room, theta_x] : past) {
+        if (built) break;
+        Vec2 cx = Vec2::Zero();
+        if (!b.centre(theta_x, &cx)) continue;
+        w.erase(w.begin() + 1, w.end());
+        // To the centre of the hole: straight, or by a grid search of the slice.
+        bool to_centre = b.ok(w[0], {c0, theta0});
+        if (to_centre) w.push_back({c0, theta0});
+        for (int n : {256, 1024})
+          if (!to_centre) to_centre = b.grid(theta0, Vec2::Zero(), n, w, &c0);
+        built = to_centre && b.follow(theta0, c0, theta_x, cx, 0, w) && b.leave(theta_x, cx, e.i, e.j, w);
+      }
     }
   } else {
     const int i = out.cage.reason == EscapeReason::PairApart ? out.cage.lower.i : -1;

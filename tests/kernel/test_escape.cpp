@@ -94,3 +94,23 @@ TEST_CASE("escape: far from the origin and at small and large scales", "[escape]
       require_good_path(s, kernel::escape_path(s));
     }
 }
+
+TEST_CASE("regression: a sliver triangle whose hole opens at both ends got no escape path", "[escape][regression]") {
+  // scripts/complete_sweep.py (seed 23, case 6): the hole [-0.0336, 0.0469] opens at both ends; the
+  // hole's centre, followed from the pose to the roomiest orientation past either opening, met a
+  // disc, and `ics escape` said "not found" (exit 4). Nearer orientations past the opening are
+  // tried now.
+  kernel::Scene s;
+  s.polygon = {{-0.77770462460653977, 0.41145914696660446}, {-0.75225689495194514, 0.24796049416526444},
+               {0.29372799158386376, 0.56040907098159987}};
+  s.disc_radius = 0;
+  s.object_pose = {0, 0, 0};
+  s.contact_edges = {0, 1, 2};
+  s.discs = {Vec2(-0.81188486315356712, 0.32240943660612725), Vec2(0.21348983841694213, 0.50809534799279543),
+             Vec2(0.20532242927092703, 0.59548556850196643)};
+  const kernel::CompleteCage c = kernel::caged(s);
+  REQUIRE(c.status == kernel::CompleteStatus::Escapes);
+  CHECK(c.lower.kind == kernel::HoleEnd::Kind::Opening);
+  CHECK(c.upper.kind == kernel::HoleEnd::Kind::Opening);
+  require_good_path(s, kernel::escape_path(s));
+}
