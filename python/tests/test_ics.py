@@ -159,6 +159,11 @@ def test_caged_decides_the_scene_as_written_far_away():
     tool = tool_json("caged", far)
     assert not c["caged"] and c["lower"]["kind"] == "opening" == tool["lower"]["kind"]
     assert c["lower"]["theta"] == tool["lower"]["theta"] and c["interval"] == tuple(tool["interval"])
+    # An escape with the object's frame 5e5 from it: the same poses as the tool's (a turn in pieces).
+    frame_far = os.path.join(CASES, "far-frame-opening.json")
+    e, te = ics.Scene.load(frame_far).escape(), tool_json("escape", frame_far)
+    assert e["status"] == "found" and len(te["path"]) > 10 and e["path"].tolist() == te["path"]
+    assert e["clearance"] == te["clearance"] > 0
 
 
 def test_grasps_plan_certify_save():
