@@ -264,13 +264,23 @@ EscapePath escape_path(const Scene& scene, const EscapeOptions& options) {
   std::vector<Waypoint> w{{Vec2::Zero(), theta0}};
   bool built = false;
   if (out.cage.reason == EscapeReason::Opening) {
-    // Through an opening end: the upper one first, then the lower one when both open.
+    // To the centre of the hole at the object's orientation, once: straight, or by a grid search
+    // of the slice.
+    Vec2 c0 = Vec2::Zero();
+    bool to_centre = b.centre(theta0, &c0);
+    if (to_centre) {
+      to_centre = b.ok(w[0], {c0, theta0});
+      if (to_centre) w.push_back({c0, theta0});
+      for (int n : {256, 1024})
+        if (!to_centre) to_centre = b.grid(theta0, Vec2::Zero(), n, w, &c0);
+    }
+    const size_t approach = w.size();
+    // Then through an opening end: the upper one first, then the lower one when both open.
     std::vector<bool> ends;
     if (out.cage.upper.kind == HoleEnd::Kind::Opening) ends.push_back(true);
     if (out.cage.lower.kind == HoleEnd::Kind::Opening) ends.push_back(false);
     for (const bool upper : ends) {
-      if (built) break;
-      w.erase(w.begin() + 1, w.end());
+      if (built || !to_centre) break;
       const HoleEnd& e = upper ? out.cage.upper : out.cage.lower;
       const double sigma = upper ? 1.0 : -1.0;
       // Past the opening: where both the hole's centre and the gap have the most room first, then
@@ -292,19 +302,12 @@ EscapePath escape_path(const Scene& scene, const EscapeOptions& options) {
         if (!std::isfinite(walk.t)) past.push_back({here, t});
       }
       std::sort(past.begin(), past.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-      Vec2 c0 = Vec2::Zero();
-      if (!b.centre(theta0, &c0)) continue;
       for (const auto& [room, theta_x] : past) {
-        if (built) break;
         Vec2 cx = Vec2::Zero();
         if (!b.centre(theta_x, &cx)) continue;
-        w.erase(w.begin() + 1, w.end());
-        // To the centre of the hole: straight, or by a grid search of the slice.
-        bool to_centre = b.ok(w[0], {c0, theta0});
-        if (to_centre) w.push_back({c0, theta0});
-        for (int n : {256, 1024})
-          if (!to_centre) to_centre = b.grid(theta0, Vec2::Zero(), n, w, &c0);
-        built = to_centre && b.follow(theta0, c0, theta_x, cx, 0, w) && b.leave(theta_x, cx, e.i, e.j, w);
+        w.erase(w.begin() + static_cast<std::ptrdiff_t>(approach), w.end());
+        built = b.follow(theta0, c0, theta_x, cx, 0, w) && b.leave(theta_x, cx, e.i, e.j, w);
+        if (built) break;
       }
     }
   } else {
