@@ -208,6 +208,10 @@ std::optional<ValidationError> validate_scene(const Scene& s, double relative_to
     if (!std::isfinite(s.discs[i].x()) || !std::isfinite(s.discs[i].y()))
       return ValidationError{idx("discs", i), "is not finite"};
   }
+  return disc_overlap(s, relative_tolerance);
+}
+
+std::optional<ValidationError> disc_overlap(const Scene& s, double relative_tolerance) {
   const double tol = relative_tolerance * diameter(s.polygon);
   for (size_t i = 0; i < 3; ++i) {
     const double sd = signed_distance(s.polygon, to_object(s.object_pose, s.discs[i]));

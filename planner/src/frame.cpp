@@ -216,17 +216,20 @@ kernel::Scene PlanFrame::local_scene(const io::SceneSpec& spec) const {
   return s;
 }
 
+kernel::Scene PlanFrame::in_scene_units(const kernel::Scene& local) const {
+  kernel::Scene s = local;
+  for (Vec2& v : s.polygon) v *= scale_;
+  for (Vec2& q : s.discs) q *= scale_;
+  s.disc_radius *= scale_;
+  s.object_pose.x *= scale_, s.object_pose.y *= scale_;
+  return s;
+}
+
 kernel::Scene checked_local_scene(const io::SceneSpec& spec, const PlanFrame& frame, double relative_tolerance) {
   const kernel::Scene s = frame.local_scene(spec);
-  // Validated at the scene's scale (a power of two: the same numbers up to their exponents, the
-  // same decisions), so that an overlap is reported in the scene's units, not the frame's.
-  kernel::Scene scaled = s;
-  const double k = frame.scale();
-  for (Vec2& v : scaled.polygon) v *= k;
-  for (Vec2& q : scaled.discs) q *= k;
-  scaled.disc_radius *= k;
-  scaled.object_pose.x *= k, scaled.object_pose.y *= k;
-  if (auto e = kernel::validate_scene(scaled, relative_tolerance)) throw io::InputError(e->field, e->message);
+  // Validated in the scene's units, so that an overlap is reported in them, not the frame's.
+  if (auto e = kernel::validate_scene(frame.in_scene_units(s), relative_tolerance))
+    throw io::InputError(e->field, e->message);
   return s;
 }
 

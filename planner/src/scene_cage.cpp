@@ -18,22 +18,11 @@ FramedScene framed_scene(const io::SceneSpec& spec) {
 
 namespace {
 /// The frame does not rotate: orientations are the scene's; only lengths scale. An overlap is
-/// named (the deepest disc, by how much in the scene's units), as `ics maxics` names it.
+/// named (which disc, by how much in the scene's units), as `ics maxics` names it.
 kernel::CompleteCage to_world(kernel::CompleteCage c, const FramedScene& scene) {
-  const double scale = scene.frame.scale();
-  c.margin *= scale;
-  if (c.status == kernel::CompleteStatus::Collides) {
-    const kernel::Scene& s = scene.local;
-    int worst = 0;
-    double depth = -INFINITY;
-    for (int i = 0; i < 3; ++i) {
-      const double o = s.disc_radius - kernel::signed_distance(s.polygon, kernel::to_object(s.object_pose, s.discs[i]));
-      if (o > depth) depth = o, worst = i;
-    }
-    char b[120];
-    std::snprintf(b, sizeof b, "disc %d overlaps the object at its pose by %.6g", worst, depth * scale);
-    c.message = b;
-  }
+  c.margin *= scene.frame.scale();
+  if (c.status == kernel::CompleteStatus::Collides)
+    if (auto e = kernel::disc_overlap(scene.frame.in_scene_units(scene.local))) c.message = e->message;
   return c;
 }
 }  // namespace

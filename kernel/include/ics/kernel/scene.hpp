@@ -47,6 +47,10 @@ std::optional<ValidationError> validate_polygon(const std::vector<Vec2>& polygon
 std::optional<ValidationError> validate_scene(const Scene& scene,
                                               double relative_tolerance = kDefaultOverlapTolerance);
 
+/// The overlap part of validate_scene: the first disc overlapping the object at its pose by more
+/// than relative_tolerance times the diameter (field "discs[i]", the depth in the scene's units).
+std::optional<ValidationError> disc_overlap(const Scene& scene, double relative_tolerance = kDefaultOverlapTolerance);
+
 /// Largest distance between two vertices.
 double diameter(const std::vector<Vec2>& polygon);
 

@@ -45,6 +45,10 @@ class PlanFrame {
   Pose pose_to_local(const std::array<io::Number, 3>& world) const;
   std::array<io::Number, 3> pose_to_world(const Pose& local) const;
 
+  /// A local scene in the scene's units: lengths times the scale, not moved (a power of two:
+  /// the same numbers up to their exponents, so the same decisions); for messages with lengths.
+  kernel::Scene in_scene_units(const kernel::Scene& local) const;
+
   double scale() const { return scale_; }
   const io::Point& origin() const { return origin_; }
   const io::Point& centre() const { return centre_; }
