@@ -9,7 +9,8 @@ add_library(ics_kernel
   src/complete.cpp
   src/complete_max_ics.cpp
   src/jam_walk.cpp
-  src/escape.cpp)
+  src/escape.cpp
+  src/escape_frame.cpp)
 add_library(ics::kernel ALIAS ics_kernel)
 target_include_directories(ics_kernel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                              $<INSTALL_INTERFACE:include>)

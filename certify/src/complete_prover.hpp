@@ -62,8 +62,9 @@ struct Slab {
 /// object's vertex mean at its pose, rounded to doubles (a binary rational: any origin will do,
 /// applied exactly). The question is invariant under translations; the intervals' and the
 /// proposals' rounding is not: at 1e6 a world coordinate's ulp (1.2e-10) is wider than a closing
-/// move's hole (~1e-9), and no box could be proven there. What is reported (disc positions,
-/// escape paths) is computed in the user's coordinates (Prover::world_scene_at).
+/// move's hole (~1e-9), and no box could be proven there. Disc positions are reported in the
+/// user's coordinates (Prover::world_scene_at); escape paths are found here and written as poses
+/// of the scene's object frame (kernel::in_frame).
 struct LocalFrame {
   double ox = 0, oy = 0;
   QPoint origin{Q(0), Q(0)};
@@ -88,17 +89,43 @@ struct LocalFrame {
     for (size_t i = 0; i < sc.polygon.size(); ++i)
       sc.polygon[i] = {body.polygon[i][0].doubleValue(), body.polygon[i][1].doubleValue()};
     // world = R p + t with p = p' + c: the new pose's translation is t + R c (about 0 here).
-    const k::Vec2 rc = turned_centroid(local_pose.theta.doubleValue(), body);
-    sc.object_pose.x = (local_pose.x + rational_of_double(rc.x())).doubleValue();
-    sc.object_pose.y = (local_pose.y + rational_of_double(rc.y())).doubleValue();
+    const k::Vec2 t = centre_at(local_pose, body);
+    sc.object_pose.x = t.x();
+    sc.object_pose.y = t.y();
     for (int i = 0; i < 3; ++i) sc.discs[i] = {q[i][0].doubleValue(), q[i][1].doubleValue()};
     return sc;
   }
   /// A pose of the kernel scene (the polygon about its vertex mean c, local) in the world and
   /// the scene's object frame: x + origin - R(theta) c.
   k::Pose world_pose(const k::Pose& p, const Body& body) const {
-    const k::Vec2 rc = turned_centroid(p.theta, body);
-    return {p.x + ox - rc.x(), p.y + oy - rc.y(), p.theta};
+    const mpfr_prec_t keep = Mpfi::precision();
+    Mpfi::precision() = 256;  // as centre_at: the nearest doubles of the world pose
+    const Mpfi th(rational_of_double(p.theta)), c = Mpfi::cos(th), s = Mpfi::sin(th);
+    const Mpfi cx(body.centroid[0]), cy(body.centroid[1]);
+    const Mpfi x = Mpfi(rational_of_double(p.x) + origin[0]) - (c * cx - s * cy);
+    const Mpfi y = Mpfi(rational_of_double(p.y) + origin[1]) - (s * cx + c * cy);
+    const k::Pose out{x.mid(), y.mid(), p.theta};
+    Mpfi::precision() = keep;
+    return out;
+  }
+  /// The inverse: a world pose of the scene's object frame as a pose of the kernel scene.
+  k::Pose kernel_pose(const k::Pose& w, const Body& body) const {
+    const exact::Pose3 p{rational_of_double(w.x) - origin[0], rational_of_double(w.y) - origin[1],
+                         rational_of_double(w.theta)};
+    const k::Vec2 t = centre_at(p, body);
+    return {t.x(), t.y(), w.theta};
+  }
+  /// Where the vertex mean c is, local, with the object frame at the exact local pose p: t + R c,
+  /// in MPFI at 256 bits, rounded once. A double R c is off by 1e-10 when the frame's origin is
+  /// 1e6 from the object, 1e-7 of a 1e-3 object: its start, in contact, overlapped in the kernel.
+  static k::Vec2 centre_at(const exact::Pose3& p, const Body& body) {
+    const mpfr_prec_t keep = Mpfi::precision();
+    Mpfi::precision() = 256;
+    const Mpfi th(p.theta), c = Mpfi::cos(th), s = Mpfi::sin(th);
+    const Mpfi cx(body.centroid[0]), cy(body.centroid[1]);
+    const k::Vec2 out((Mpfi(p.x) + c * cx - s * cy).mid(), (Mpfi(p.y) + s * cx + c * cy).mid());
+    Mpfi::precision() = keep;
+    return out;
   }
 };
 

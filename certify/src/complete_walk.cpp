@@ -249,19 +249,27 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
       wt.disc_x = world.discs[m.k].x(), wt.disc_y = world.discs[m.k].y();
     }
     if (with_path) {
-      // In the user's coordinates: the kernel's tolerances there allow for their rounding.
-      k::Scene esc = pr.world_scene_at(m, s_star);
+      // Found in the local frame (the kernel's scene about the object's vertex mean: in the
+      // user's doubles a 1e-3 object whose frame's origin is 5e5 away left the path search
+      // crawling for minutes), written as poses of the scene's object frame.
+      k::Scene esc = pr.scene_at(m, s_star);
       if (pose) {
-        esc.object_pose = *pose;
+        esc.object_pose = pr.frame().kernel_pose(*pose, pr.body());
       } else {
-        const k::CompleteSlices sl(pr.scene_at(m, s_star));
+        const k::CompleteSlices sl(esc);
         k::OffsetFit fit;
         sl.jam_margin(theta_ref, &fit);
-        esc.object_pose = pr.frame().world_pose(sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref), pr.body());
+        esc.object_pose = sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref);
       }
-      const k::EscapePath path = k::escape_path(esc);
+      k::PathFrame frame;
+      frame.lever = std::hypot(pr.body().centroid[0].doubleValue(), pr.body().centroid[1].doubleValue());
+      frame.to_target = [&](const k::Pose& p) { return pr.frame().world_pose(p, pr.body()); };
+      const k::Pose first = pose ? *pose : frame.to_target(esc.object_pose);
+      const k::EscapePath path = k::in_frame(esc, k::escape_path(esc), first, frame);
       if (path.status == k::EscapeStatus::Found)
         for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
+      else
+        wt.note += "; no escape path is written: " + path.message;
     }
     return wt;
   };

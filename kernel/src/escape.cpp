@@ -59,7 +59,7 @@ struct Builder {
   const Scene& scene;
   const CompleteSlices& sl;
   double d, need;  // diameter, required clearance
-  double rounding; // the scene's own (scene_rounding)
+  double touch;    // an overlap the complete test takes for a contact (its contact tolerance)
   double far;      // how far the last leg goes
 
   /// The scene pose of a waypoint; the object's own pose exactly for the start (tau = 0 at theta_0).
@@ -77,7 +77,7 @@ struct Builder {
     l *= 2;
     if (l > 0.5 || pose_clearance(scene, lerp(pa, pb, l)) < need) return false;
     for (double m = 0.5 * l; m > 1e-15; m *= 0.5)
-      if (pose_clearance(scene, lerp(pa, pb, m)) <= -rounding) return false;
+      if (pose_clearance(scene, lerp(pa, pb, m)) < -touch) return false;
     return segment_clearance(scene, lerp(pa, pb, l), pb, need) >= need;
   }
   /// The hole's centre at theta: all three C-obstacles at the same offset distance.
@@ -258,7 +258,11 @@ EscapePath escape_path(const Scene& scene, const EscapeOptions& options) {
   double spread = 0;
   for (const Vec2& q : sl.discs()) spread = std::max(spread, q.norm());
   const double rounding = scene_rounding(scene);
-  Builder b{scene, sl, d, std::max(options.min_clearance * d, 4 * rounding), rounding,
+  // Leaving the object's pose, a contact counts as the complete test counts it: a plan written
+  // 1e6 away in doubles touches with overlaps of ~1e-11 (its rounding), which the scene's own
+  // rounding in a frame at the object (1e-16) took for a collision: no path left it.
+  const double touch = std::max(options.cage.contact_tolerance * d, rounding);
+  Builder b{scene, sl, d, std::max(options.min_clearance * d, 4 * rounding), touch,
             options.distance * d + spread + sl.radius()};
   const double theta0 = scene.object_pose.theta;
   std::vector<Waypoint> w{{Vec2::Zero(), theta0}};
@@ -327,7 +331,8 @@ EscapePath escape_path(const Scene& scene, const EscapeOptions& options) {
     if (k > 0) out.length += (w[k].tau - w[k - 1].tau).norm();
   }
   out.status = EscapeStatus::Found;
-  out.message = "escapes: " + out.cage.message;
+  // "escapes: " once (the test's opening message starts with it; "escapes: escapes: ..." it said).
+  out.message = out.cage.message.rfind("escapes: ", 0) == 0 ? out.cage.message : "escapes: " + out.cage.message;
   return out;
 }
 

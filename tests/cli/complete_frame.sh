@@ -92,6 +92,63 @@ assert e[\"cage\"][\"lower\"][\"kind\"]==\"opening\" or e[\"cage\"][\"upper\"][\
 json.dump(e[\"path\"], open(sys.argv[3], \"w\"))" "$tmp/e.json" "$f" "$tmp/e-path.json" &&
     $py "$here/check_path.py" "$f" "$tmp/e-path.json" --samples 50'
 
+# The certifier's escape witness, wherever the plan sits: a move of disc 1 past the unit
+# triangle's complete MaxICS (r = 1/10), moved exactly 1e6 away with the polygon written there
+# (its object frame 1.4e6 diameters from it). Its path was searched in the user's doubles, where
+# it crawled: 1779 poses at scale 1, and at scale 1e-3 `ics certify` ran for over ten minutes.
+# Now it is found near the object and written as poses of the plan's frame: at scale 1 a path the
+# independent sampler passes; at scale 1e-3 (1.4e9 diameters) none can be written within 20000
+# pieces a turn, and the witness says so at once.
+cat > "$tmp/past.json" <<'JSON'
+{"format": "ics-plan/1", "scene": {"polygon": [[0, 0], [1, 0], [0.5, 0.8660254037844386]], "disc_radius": 0.1,
+ "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
+ "discs": [[0.5, -0.1], [0.83660254037844388, 0.48301270189221932], [0.16339745962155614, 0.48301270189221932]]},
+ "steps": [{"disc": 1, "to": [0.83660254037844388, 0.98301270189221932]}]}
+JSON
+far_plan() {  # far_plan IN OUT FACTOR: every coordinate c -> c * FACTOR + 1e6, exactly
+  $py - "$@" <<'PY'
+import json, sys
+from decimal import Decimal, getcontext
+from fractions import Fraction as F
+getcontext().prec = 80
+def text(q):
+    d = Decimal(q.numerator) / Decimal(q.denominator)
+    assert F(d) == q
+    return str(d)
+p, k = json.load(open(sys.argv[1])), F(sys.argv[3])
+s, m = p["scene"], lambda v: text(F(v) * k + 10**6)
+s["polygon"] = [[m(x), m(y)] for x, y in s["polygon"]]
+s["discs"] = [[m(x), m(y)] for x, y in s["discs"]]
+s["disc_radius"] = text(F(s["disc_radius"]) * k)
+for st in p["steps"]:
+    st["to"] = [m(v) for v in st["to"]]
+json.dump(p, open(sys.argv[2], "w"))
+PY
+}
+witness_check() {  # witness_check REPORT PLAN: refuted by a proven escape; its scene and path written
+  $py - "$@" <<'PY'
+import json, sys
+rep, plan = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+w = rep["steps"][0]["witness"]
+assert rep["verdict"] == "refuted" and w["kind"] == "escape", w
+s = plan["scene"]
+s["discs"][plan["steps"][0]["disc"]] = w["disc_position"]
+json.dump(s, open(sys.argv[2] + ".scene", "w"))
+json.dump(w.get("path", []), open(sys.argv[2] + ".path", "w"))
+print(len(w.get("path", [])), w["note"])
+PY
+}
+for k in 1 0.001; do
+  far_plan "$tmp/past.json" "$tmp/past-$k.json" $k
+  "$ics" certify "$tmp/past-$k.json" --criterion complete --json > "$tmp/past-$k.out"; st=$?
+  ok '[ $st -eq 1 ]'
+  witness_check "$tmp/past-$k.out" "$tmp/past-$k.json" > "$tmp/past-$k.w"
+  ok '[ -s "$tmp/past-$k.w" ]'
+done
+ok '[ "$(cut -d" " -f1 "$tmp/past-1.w")" -gt 1 ] &&
+    $py "$here/check_path.py" "$tmp/past-1.json.scene" "$tmp/past-1.json.path" --from-second --samples 50'
+ok '[ "$(cut -d" " -f1 "$tmp/past-0.001.w")" -eq 0 ] && grep -q "no escape path is written: .*1.41e+09 of its diameters" "$tmp/past-0.001.w"'
+
 # The capture region is the same set of cells wherever the scene sits: pentagon-loose (a grasp
 # scene) with its pose moved exactly by 1e6.
 $py - "$cases/../../../data/pentagon-loose.json" "$tmp/pent.json" "$tmp/pent-far.json" <<'PY'

@@ -1,6 +1,7 @@
 // Escape witnesses: an explicit collision-free path of object poses out of a configuration that is not caged.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,5 +50,22 @@ double segment_clearance(const Scene& scene, const Pose& a, const Pose& b, doubl
 /// is no hole around it; every segment checked by segment_clearance (a grid search in the slice
 /// is the fallback of the last leg).
 EscapePath escape_path(const Scene& scene, const EscapeOptions& options = {});
+
+/// Where a path found on one scene (the object's pose that of its vertex mean c, in a frame near
+/// the object: the decisions are made there) is written for another frame, fixed to the object
+/// `lever` from c (the scene's own object frame, 5e5 away, say) and scaled.
+struct PathFrame {
+  double scale = 1.0;                      ///< target lengths per length of the path's scene
+  double lever = 0.0;                      ///< |c| in the target frame, in its units
+  std::function<Pose(const Pose&)> to_target;  ///< a pose of the path's scene in the target frame
+};
+
+/// The path `found` (escape_path of `scene`) in the target frame, starting at `first` (the
+/// target's own pose of the object). Poses linear in the target frame turn c on an arc of radius
+/// `lever`: a turn by dtheta bends its motion by lever (1 - cos(dtheta / 2)) from the path's. Each
+/// turning segment is cut into pieces bending by at most half its clearance (at most `max_pieces`:
+/// past that the status becomes NotFound, saying why); clearance and length in target units.
+EscapePath in_frame(const Scene& scene, EscapePath found, const Pose& first, const PathFrame& frame,
+                    int max_pieces = 20000);
 
 }  // namespace ics::kernel
