@@ -51,6 +51,70 @@ const char* to_string(DecidedBy d) { return d == DecidedBy::Filter ? "filter" : 
 
 namespace {
 Verdict worse(Verdict a, Verdict b) { return static_cast<int>(a) > static_cast<int>(b) ? a : b; }
+
+/// Complete criterion: the paper's exact certifier decided steps [0, k) (`by_ics`: certified or
+/// critical there, refuted or undecided at k), the complete criterion's certificates the rest,
+/// from the plan's recorded pose before step k. Sound: the object is in the ICS region R of the
+/// discs at step k's start (the paper's certificate); R is connected (its slices are the triangles
+/// T(theta) of one arc, docs/math.md section 2) and free (each disc on the free side of its edge's
+/// supporting line misses the convex object); so a recorded pose proven in R (its three gaps >= 0,
+/// exactly) lies in the object's component, and the complete walk may start from it. Unset when
+/// the pose is missing or outside R, or the walk does not certify from it.
+std::optional<Report> paper_then_complete(const io::PlanSpec& plan, const Report& by_ics, const CertifyOptions& options) {
+  if (!by_ics.first_failure || !caged(by_ics.start)) return std::nullopt;
+  const size_t k = static_cast<size_t>(*by_ics.first_failure);
+  if (k == 0 || k >= plan.steps.size() || plan.steps[k - 1].approach || !plan.steps[k - 1].object_pose)
+    return std::nullopt;
+  for (size_t i = 0; i < k; ++i)
+    if (!caged(by_ics.steps[i].verdict)) return std::nullopt;
+  io::PlanSpec from_k = plan;
+  std::array<io::Point, 3> texts = *plan.scene.discs;
+  for (size_t i = 0; i < k; ++i) texts[plan.steps[i].disc] = plan.steps[i].to;
+  from_k.scene.discs = texts;
+  from_k.scene.object_pose = *plan.steps[k - 1].object_pose;
+  const std::array<QPoint, 3> q = disc_centres(from_k.scene);
+  const Pose3 pose = pose_of(from_k.scene.object_pose);
+  try {
+    const Frame ics_frame = make_frame(plan.scene, true);
+    for (int d = 0; d < 3; ++d) {
+      double approx = 0;
+      const int sg = pose_gap_sign(ics_frame, q[d], d, pose, &approx);
+      if (sg != 0 && sg != 1) return std::nullopt;  // outside R, or undecided (2)
+    }
+    Report tail;
+    tail.criterion = kernel::Criterion::Complete;
+    tail.exact_only = options.exact_only;
+    tail.steps.assign(by_ics.steps.begin(), by_ics.steps.begin() + static_cast<long>(k));
+    CertifyOptions boxes = options;
+    boxes.ics_first = false;
+    boxes.progress = nullptr;
+    complete::certify_caged_steps(from_k, make_frame(plan.scene, false), q, k, tail, boxes);
+    if (!caged(tail.verdict) || tail.start != Verdict::Certified) return std::nullopt;
+    Report out = tail;
+    out.start = by_ics.start;
+    out.start_witness = by_ics.start_witness;
+    for (size_t i = 0; i < k; ++i) {
+      out.verdict = worse(out.verdict, by_ics.steps[i].verdict);
+      if (by_ics.steps[i].approach) continue;
+      if (by_ics.steps[i].decided_by == DecidedBy::Filter) ++out.filtered_steps;
+      else ++out.exact_steps;
+      if (by_ics.steps[i].filter_fallback) ++out.filter_fallbacks;
+    }
+    out.verdict = worse(out.verdict, out.start);
+    out.pose_warnings.clear();
+    for (int w : by_ics.pose_warnings)
+      if (w < static_cast<int>(k)) out.pose_warnings.push_back(w);
+    for (int w : tail.pose_warnings)
+      if (w >= static_cast<int>(k)) out.pose_warnings.push_back(w);
+    out.note = "steps 0 to " + std::to_string(k - 1) +
+               " decided by the paper's criterion, exactly (an ICS region is inescapable); from step " +
+               std::to_string(k) + " on by the complete criterion's certificates, from the plan's pose after step " +
+               std::to_string(k - 1) + " (proven exactly inside the ICS region there, so in the object's component)";
+    return out;
+  } catch (const io::InputError&) {
+    return std::nullopt;  // no ICS frame, or the complete walk cannot start there
+  }
+}
 }  // namespace
 
 Report certify_plan(const io::PlanSpec& plan, const std::function<void(size_t, size_t)>& progress) {
@@ -85,7 +149,12 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
         if (progress) progress(plan.steps.size(), plan.steps.size());
         return by_ics;
       }
-      if (by_ics.verdict == Verdict::Critical) ics_critical = std::move(by_ics);
+      if (by_ics.verdict == Verdict::Critical) {
+        ics_critical = std::move(by_ics);
+      } else if (std::optional<Report> mixed = paper_then_complete(plan, by_ics, options)) {
+        if (progress) progress(plan.steps.size(), plan.steps.size());
+        return *mixed;
+      }
     } catch (const io::InputError&) {
       // No ICS frame (contact normals that do not span) or no ICS cage at the start: the
       // complete certificates alone.

@@ -17,6 +17,7 @@
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/complete_moves.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "flood_cage.hpp"
 #include "gmp_text.hpp"
 #include "int128_text.hpp"
 #include "one_step.hpp"
@@ -1090,4 +1091,92 @@ TEST_CASE("complete certifier: on random grasps a pair parting across the width 
   WARN(widths << " width events among " << tried << " openings");
   CHECK(widths == 4);
   CHECK(tried <= 12);  // most openings are width events
+}
+
+TEST_CASE("regression: a complete plan whose first moves slide a disc from an immobilizing grasp was undecided",
+          "[certify][complete][regression]") {
+  // `ics plan --criterion complete` of a random hexagon (scripts/user_scenes.py --seed 9062,
+  // random-6: r = 0, a grasp scene at 1e3). Its steps 0 to 5 are caged by the paper's criterion
+  // (step 0 slides disc 0 along its edge from the immobilizing grasp: the object's pose stays a
+  // triple contact, a hole of no size at its orientation that no box can prove), steps 6 on only
+  // by the complete one. The certifier tried the paper's criterion on the whole plan, then the
+  // boxes on the whole plan: undecided at step 0, and `ics plan` wrote the paper's plan instead
+  // (4 of the 12 random scenes of that seed). Now the paper's certificate covers steps 0 to 5 and
+  // the boxes go on from the recorded pose after step 5, proven inside the ICS region there.
+  const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) + "/hexagon-complete-plan-slides-from-grasp.json");
+  REQUIRE(plan.criterion == "complete");
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Certified);
+  CHECK(rep.note.find("steps 0 to 5 decided by the paper's criterion") != std::string::npos);
+  // The parts, each on its own: the paper's criterion certifies steps 0 to 5 and fails at 6; the
+  // boxes alone (the old path) do not get past step 0.
+  certify::CertifyOptions ics;
+  ics.criterion = kernel::Criterion::Ics;
+  const certify::Report by_ics = certify::certify_plan(plan, ics);
+  REQUIRE(by_ics.first_failure);
+  CHECK(*by_ics.first_failure == 6);
+  certify::CertifyOptions boxes;
+  boxes.ics_first = false;
+  boxes.box_budget = 20000;  // step 0 is out of their reach at any budget (400000 took a minute)
+  CHECK(!certify::caged(certify::certify_plan(plan, boxes).verdict));
+  // The independent oracle: at the end of every step whose recorded pose is clear of the discs, a
+  // flood fill of (x, y, theta) cells finds the object caged (never an escape).
+  int flooded = 0;
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    if (!plan.steps[i].object_pose) continue;
+    kernel::Scene s = scene_before_step(plan, static_cast<int>(i) + 1);
+    const auto& p = *plan.steps[i].object_pose;
+    s.object_pose = {p[0].value, p[1].value, p[2].value};
+    // The oracle's cells are about the object's reference point: the polygon about its vertex
+    // mean (it is written 1e3 from its frame's origin, where a cell's turn would sweep it away).
+    Vec2 c = Vec2::Zero();
+    for (const Vec2& v : s.polygon) c += v / static_cast<double>(s.polygon.size());
+    for (Vec2& v : s.polygon) v -= c;
+    const Vec2 rc = kernel::rotate(s.object_pose.theta, c);
+    s.object_pose.x += rc.x(), s.object_pose.y += rc.y();
+    const double d = kernel::diameter(s.polygon);
+    double clear = INFINITY;
+    for (const Vec2& q : s.discs)
+      clear = std::min(clear, kernel::signed_distance(s.polygon, kernel::to_object(s.object_pose, q)) - s.disc_radius);
+    if (clear < 0.005 * d) continue;  // a pose in contact has no surely free cell around it
+    INFO("after step " << i);
+    const oracle::FloodResult fr = oracle::flood_cage(s, 2e-3 * d, 900, 1.5 * d + 1.0, 4000000);
+    CHECK(fr.verdict == oracle::FloodVerdict::Caged);
+    ++flooded;
+  }
+  CHECK(flooded >= 3);
+}
+
+TEST_CASE("complete certifier: the paper's steps then the boxes never certify a plan that lets the object go",
+          "[certify][complete][soundness]") {
+  const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) + "/hexagon-complete-plan-slides-from-grasp.json");
+  const kernel::Scene s0 = scene_before_step(plan, 0);
+  const double d = kernel::diameter(s0.polygon);
+  SECTION("a disc pulled three diameters away after the paper's steps") {
+    io::PlanSpec bad = plan;
+    bad.steps.resize(8);
+    const kernel::Scene before = scene_before_step(plan, 7);
+    const int disc = bad.steps[7].disc;
+    const Vec2 mean = (before.discs[0] + before.discs[1] + before.discs[2]) / 3;
+    const Vec2 away = before.discs[disc] + 3 * d * (before.discs[disc] - mean).normalized();
+    bad.steps[7].to = {io::Number{io::format_double(away.x()), away.x()},
+                       io::Number{io::format_double(away.y()), away.y()}};
+    bad.steps[7].object_pose.reset();
+    certify::CertifyOptions opt;
+    opt.box_budget = 20000;  // the boxes on the whole plan cannot pass step 0 (above): quickly undecided
+    const certify::Report rep = certify::certify_plan(bad, opt);
+    CHECK(!certify::caged(rep.verdict));
+    CHECK(rep.note.find("decided by the paper's criterion") == std::string::npos);
+  }
+  SECTION("a recorded pose outside the ICS region is not a start for the boxes") {
+    io::PlanSpec moved = plan;
+    auto& p = *moved.steps[5].object_pose;
+    const double x = p[0].value + 2 * d;
+    p[0] = io::Number{io::format_double(x), x};
+    certify::CertifyOptions opt;
+    opt.box_budget = 20000;
+    const certify::Report rep = certify::certify_plan(moved, opt);
+    CHECK(rep.note.find("from the plan's pose after step 5") == std::string::npos);
+    CHECK(!certify::caged(rep.verdict));
+  }
 }
