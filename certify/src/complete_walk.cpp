@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <optional>
 
 #include "complete_certificate.hpp"
@@ -56,8 +57,15 @@ Witness unproven(const std::string& why, double s) {
 /// object's pose itself at s = 0, where no strict certificate exists).
 /// *critical: a pair touches at some instant (a zero margin; Prover::pairs_by_width).
 bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double* s_fail, double s_free = 0,
-                bool* critical = nullptr, double s_start = 0) {
+                bool* critical = nullptr, double s_start = 0,
+                const std::function<bool(double, const Slab&, double)>& finish_early = nullptr) {
   pr.new_budget();
+  // Where the walk has spent a twentieth of its budget, once, and `finish_early(s, slab, witness)`
+  // says another proof takes over from where it is (the triangle of a closing move): it stops
+  // there. A closing move creeps to its squeeze in ever smaller pieces: a 9-gon's last step spent
+  // all 400000 boxes (40 s) before the triangle's exact proof took it from s = 0.99966 to 1.
+  const long early_at = pr.boxes + pr.box_budget_ / 20;
+  bool early_tried = !finish_early;
   double s = s_start, len = 1 - s_start;
   bool fresh = false;
   std::vector<double> touches;  // the ends of the proven pieces where a pair touches
@@ -148,12 +156,18 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       }
     }
     len /= 2;
+    if (!early_tried && pr.boxes > early_at && s_start < s) {
+      early_tried = true;
+      if (finish_early(s, slab, witness)) len = 0;
+    }
     if (len < 1e-9 || pr.boxes > pr.budget_end) {
       *s_fail = s;
+      // The pieces proven up to s stand (a caller may go on from there): their touches count.
+      if (critical && !touches.empty()) *critical = true;
       return false;
     }
   }
-  if (critical) *critical = !touches.empty();
+  if (critical && !touches.empty()) *critical = true;
   return true;
 }
 
@@ -504,7 +518,10 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
       bool touches = false;
       bool ok = done.empty() && immobilizing_start
                     ? prove_first_step(pr, m, *slab, witness, theta0, &s_fail, &note, &touches)
-                    : prove_step(pr, m, *slab, witness, &s_fail, 0, &touches);
+                    : prove_step(pr, m, *slab, witness, &s_fail, 0, &touches, 0,
+                                 [&](double s_at, const Slab& sl, double w_at) {
+                                   return triangle_lasts(pr, m, sl, s_at, w_at).has_value();
+                                 });
       // Where the proof stopped with the object's part the triangle of three edge contacts, which
       // stays non-empty to the end of the move (exact, squeeze_event.hpp): a closing move that
       // stops just short of the squeeze, which no box of (theta, s) can show.

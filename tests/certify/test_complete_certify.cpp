@@ -1180,3 +1180,20 @@ TEST_CASE("complete certifier: the paper's steps then the boxes never certify a 
     CHECK(!certify::caged(rep.verdict));
   }
 }
+
+TEST_CASE("regression: a closing move's boxes crept to its squeeze and spent the whole budget before the triangle's proof",
+          "[certify][complete][regression]") {
+  // `ics plan --criterion complete` of a random 9-gon at 1e6 (scripts/user_scenes.py --seed 9062,
+  // random-2): 33 moves. Its step 29 closes onto a grasp; the box certificates crept towards the
+  // squeeze in ever smaller pieces and spent all 400000 boxes (40 s) before the exact proof that
+  // the object's hole is the triangle of three edge contacts took over at s = 0.99966. Now the
+  // triangle is tried once a twentieth of the budget is spent: the same verdict, the same triangle.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-closing-creeps-to-squeeze.json");
+  REQUIRE(plan.steps.size() == 33);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Certified);
+  CHECK(rep.note.find("step 29: from s = 0.9996") != std::string::npos);
+  CHECK(rep.note.find("the triangle of the discs' contacts with edges 1, 3, 6") != std::string::npos);
+  CHECK(rep.steps[29].cells < 100000);  // boxes, counted (deterministic): 400107 before
+}
