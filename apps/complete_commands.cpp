@@ -111,7 +111,7 @@ int run_escape(const std::string& path, bool as_json, const std::string& svg, bo
     j["cage"] = cage_json(e.cage);
     print_json(j);
   } else if (e.status == k::EscapeStatus::Found) {
-    std::printf("escapes (complete criterion): %s\n", e.cage.message.c_str());
+    std::printf("%s (complete criterion)\n", e.message.c_str());
     std::printf("path of %zu poses, centroid travel %.6g, smallest clearance after leaving the start %.3g\n",
                 e.path.size(), e.length, e.clearance);
     if (!svg.empty() && svg != "-") std::printf("wrote %s\n", svg.c_str());
