@@ -9,7 +9,9 @@ set(ICS_TEST_TIMEOUT 300 CACHE STRING "Timeout of each Catch2 test case, seconds
 function(ics_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE ics_test_support ics::kernel ics::io Catch2::Catch2WithMain)
-  catch_discover_tests(${name} PROPERTIES TIMEOUT ${ICS_TEST_TIMEOUT})
+  # -w NoTests: a test whose name the filter does not match fails instead of passing with nothing
+  # run (two names with ';' were split by CMake into lists and never ran).
+  catch_discover_tests(${name} EXTRA_ARGS -w NoTests PROPERTIES TIMEOUT ${ICS_TEST_TIMEOUT})
 endfunction()
 
 ics_test(test_kernel

@@ -512,7 +512,7 @@ PlanResult plan_scene(const io::SceneSpec& spec, const std::array<io::Number, 3>
     // contacts are placed the slack outside the object, as they will be written.
     PlanResult bad;
     bad.frame = pf;
-    if (auto e = k::validate_scene(local, o.overlap_tolerance)) {
+    if (auto e = k::validate_scene(pf.in_scene_units(local), o.overlap_tolerance)) {
       bad.message = e->to_string();
       return bad;
     }
@@ -530,6 +530,14 @@ PlanResult plan_scene(const io::SceneSpec& spec, const std::array<io::Number, 3>
     }
     for (int i = 0; i < 3; ++i)
       local.discs[i] -= absolute_slack(local, o) * k::rotate(local.object_pose.theta, f->line[i].n);
+  }
+  // Validated in the scene's units (the frame's scale is a power of two: the same decision), so
+  // that an overlap is named by its depth in them: at scale 1e-3 the frame's units made it 1024x.
+  if (auto e = k::validate_scene(pf.in_scene_units(local), o.overlap_tolerance)) {
+    PlanResult bad;
+    bad.frame = pf;
+    bad.message = e->to_string();
+    return bad;
   }
   PlanResult r = plan_manipulation(local, pf.pose_to_local(goal), o);
   r.path_length *= pf.scale();

@@ -64,7 +64,7 @@ TEST_CASE("exact: a rational immobilizing grasp certifies a release up to MaxICS
   }
 }
 
-TEST_CASE("exact: closing exactly onto immobilization is critical; a hair short certified, past refuted", "[certify]") {
+TEST_CASE("exact: closing exactly onto immobilization is critical, a hair short certified, past refuted", "[certify]") {
   const std::string release = R"({"disc": 0, "to": [2, "-0.5"]}, )";
   const auto verdict = [&](const std::string& y) {
     return certify_both(parse(plan_text(kTriangle, release + R"({"disc": 0, "to": [2, ")" + y + R"("]})"))).verdict;

@@ -993,7 +993,7 @@ TEST_CASE("complete certifier: the same touching move shifted by 1e6 and scaled 
   }
 }
 
-TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 digits; plans 1e-20 either side",
+TEST_CASE("complete certifier: the exact complete MaxICS of a width event to 30 digits, plans 1e-20 either side",
           "[certify][complete][exact]") {
   const io::PlanSpec plan =
       io::load_plan(std::string(ICS_TEST_CASES) + "/pentagon-complete-plan-pair-touches-across-width.json");

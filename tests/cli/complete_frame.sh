@@ -52,8 +52,10 @@ ok '[ $st -eq 2 ] && grep -q "not caged at the start" "$tmp/m.err"'
 f="$cases/far-small-overlap.json"
 "$ics" caged "$f" 2> "$tmp/o1.err"; st1=$?
 "$ics" maxics "$f" --disc 0 --dir 1,0 2> "$tmp/o2.err"; st2=$?
-ok '[ $st1 -eq 2 ] && [ $st2 -eq 2 ]'
-ok '$py - "$f" "$tmp/o1.err" "$tmp/o2.err" <<'"'"'PY'"'"'
+# `ics plan` named it in the frame's units too (1024 times the depth at this scale).
+"$ics" plan "$f" --goal 0,0,0 -o "$tmp/o3.json" 2> "$tmp/o3.err"; st3=$?
+ok '[ $st1 -eq 2 ] && [ $st2 -eq 2 ] && [ $st3 -eq 2 ] && [ ! -e "$tmp/o3.json" ]'
+ok '$py - "$f" "$tmp/o1.err" "$tmp/o2.err" "$tmp/o3.err" <<'"'"'PY'"'"'
 import json, re, sys
 from decimal import Decimal, getcontext
 from fractions import Fraction as F
