@@ -106,12 +106,7 @@ ok '[ $st -eq 0 ] && grep -q "certified (complete criterion)" "$tmp/named.txt"'
 ok '[ $st -ne 0 ]'
 # Past the complete MaxICS: refuted (exit 1) with a proven escape and its path, which an
 # independent sampler checks against the discs where the escape was proven.
-cat > "$tmp/past.json" <<'JSON'
-{"format": "ics-plan/1", "scene": {"polygon": [[0, 0], [1, 0], [0.5, 0.8660254037844386]], "disc_radius": 0.1,
- "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
- "discs": [[0.5, -0.1], [0.83660254037844388, 0.48301270189221932], [0.16339745962155614, 0.48301270189221932]]},
- "steps": [{"disc": 1, "to": [0.83660254037844388, 0.98301270189221932]}]}
-JSON
+cp "$here/cases/plan-r10-past-complete.json" "$tmp/past.json"
 "$ics" certify "$tmp/past.json" --criterion complete --json > "$tmp/past-report.json"; st=$?
 ok '[ $st -eq 1 ]'
 ok '$py -c "import json,sys; rep=json.load(open(sys.argv[1])); plan=json.load(open(sys.argv[2]))

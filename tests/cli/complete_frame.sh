@@ -101,12 +101,7 @@ json.dump(e[\"path\"], open(sys.argv[3], \"w\"))" "$tmp/e.json" "$f" "$tmp/e-pat
 # Now it is found near the object and written as poses of the plan's frame: at scale 1 a path the
 # independent sampler passes; at scale 1e-3 (1.4e9 diameters) none can be written within 20000
 # pieces a turn, and the witness says so at once.
-cat > "$tmp/past.json" <<'JSON'
-{"format": "ics-plan/1", "scene": {"polygon": [[0, 0], [1, 0], [0.5, 0.8660254037844386]], "disc_radius": 0.1,
- "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
- "discs": [[0.5, -0.1], [0.83660254037844388, 0.48301270189221932], [0.16339745962155614, 0.48301270189221932]]},
- "steps": [{"disc": 1, "to": [0.83660254037844388, 0.98301270189221932]}]}
-JSON
+cp "$cases/plan-r10-past-complete.json" "$tmp/past.json"
 far_plan() {  # far_plan IN OUT FACTOR: every coordinate c -> c * FACTOR + 1e6, exactly
   $py - "$@" <<'PY'
 import json, sys
