@@ -179,7 +179,9 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
   if (rep.start_witness && !ce::caged(rep.start) && rep.criterion == k::Criterion::Complete)
     std::printf("  start: %s: %s\n", rep.start_witness->kind.c_str(), rep.start_witness->note.c_str());
   if (!rep.note.empty()) std::printf("%s\n", rep.note.c_str());
-  if (rep.criterion == k::Criterion::Complete && rep.note.empty())
+  // The box certificates' tally whenever they decided steps (a note, such as a triangle's proof
+  // or the paper's certificate for the leading steps, does not make it the paper's filter line).
+  if (rep.criterion == k::Criterion::Complete && !rep.by_paper_certifier)
     std::printf("interval filter decided %d caged step(s); MPFI needed on %d\n", rep.filtered_steps, rep.exact_steps);
   else if (rep.exact_only)
     std::printf("exact path on all %d caged step(s) (--exact-only)\n", rep.exact_steps);

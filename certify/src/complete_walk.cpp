@@ -264,8 +264,8 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
     }
     if (with_path) {
       // Found in the local frame (the kernel's scene about the object's vertex mean: in the
-      // user's doubles a 1e-3 object whose frame's origin is 5e5 away left the path search
-      // crawling for minutes), written as poses of the scene's object frame.
+      // user's doubles a 1e-3 object whose frame's origin is 1.4e6 away left the path search
+      // crawling for over ten minutes), written as poses of the scene's object frame.
       k::Scene esc = pr.scene_at(m, s_star);
       if (pose) {
         esc.object_pose = pr.frame().kernel_pose(*pose, pr.body());
