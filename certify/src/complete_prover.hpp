@@ -98,15 +98,9 @@ struct LocalFrame {
   /// A pose of the kernel scene (the polygon about its vertex mean c, local) in the world and
   /// the scene's object frame: x + origin - R(theta) c.
   k::Pose world_pose(const k::Pose& p, const Body& body) const {
-    const mpfr_prec_t keep = Mpfi::precision();
-    Mpfi::precision() = 256;  // as centre_at: the nearest doubles of the world pose
-    const Mpfi th(rational_of_double(p.theta)), c = Mpfi::cos(th), s = Mpfi::sin(th);
-    const Mpfi cx(body.centroid[0]), cy(body.centroid[1]);
-    const Mpfi x = Mpfi(rational_of_double(p.x) + origin[0]) - (c * cx - s * cy);
-    const Mpfi y = Mpfi(rational_of_double(p.y) + origin[1]) - (s * cx + c * cy);
-    const k::Pose out{x.mid(), y.mid(), p.theta};
-    Mpfi::precision() = keep;
-    return out;
+    const k::Vec2 t = shifted(rational_of_double(p.x) + origin[0], rational_of_double(p.y) + origin[1],
+                              rational_of_double(p.theta), body, -1);
+    return {t.x(), t.y(), p.theta};
   }
   /// The inverse: a world pose of the scene's object frame as a pose of the kernel scene.
   k::Pose kernel_pose(const k::Pose& w, const Body& body) const {
@@ -115,15 +109,17 @@ struct LocalFrame {
     const k::Vec2 t = centre_at(p, body);
     return {t.x(), t.y(), w.theta};
   }
-  /// Where the vertex mean c is, local, with the object frame at the exact local pose p: t + R c,
-  /// in MPFI at 256 bits, rounded once. A double R c is off by 1e-10 when the frame's origin is
-  /// 1e6 from the object, 1e-7 of a 1e-3 object: its start, in contact, overlapped in the kernel.
-  static k::Vec2 centre_at(const exact::Pose3& p, const Body& body) {
+  /// Where the vertex mean c is, local, with the object frame at the exact local pose p: t + R c.
+  static k::Vec2 centre_at(const exact::Pose3& p, const Body& body) { return shifted(p.x, p.y, p.theta, body, +1); }
+  /// (x, y) + sign R(theta) c in MPFI at 256 bits, rounded once. A double R c is off by 1e-10
+  /// when the frame's origin is 1e6 from the object, 1e-7 of a 1e-3 object: its start, in
+  /// contact, overlapped in the kernel.
+  static k::Vec2 shifted(const Q& x, const Q& y, const Q& theta, const Body& body, int sign) {
     const mpfr_prec_t keep = Mpfi::precision();
     Mpfi::precision() = 256;
-    const Mpfi th(p.theta), c = Mpfi::cos(th), s = Mpfi::sin(th);
+    const Mpfi th(theta), c = Mpfi::cos(th), s = Mpfi::sin(th), k(sign);
     const Mpfi cx(body.centroid[0]), cy(body.centroid[1]);
-    const k::Vec2 out((Mpfi(p.x) + c * cx - s * cy).mid(), (Mpfi(p.y) + s * cx + c * cy).mid());
+    const k::Vec2 out((Mpfi(x) + k * (c * cx - s * cy)).mid(), (Mpfi(y) + k * (s * cx + c * cy)).mid());
     Mpfi::precision() = keep;
     return out;
   }
