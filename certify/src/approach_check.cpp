@@ -25,12 +25,74 @@ Mpfi point_segment_d2(const Mpfi& px, const Mpfi& py, const Mpfi& ux, const Mpfi
   return best;
 }
 
+/// |p - (u + t (v - u))|^2 at the nearest t of [0, 1], exactly.
+Q point_segment_d2(const QPoint& p, const QPoint& u, const QPoint& v) {
+  const Q dx = v[0] - u[0], dy = v[1] - u[1], wx = p[0] - u[0], wy = p[1] - u[1];
+  const Q L2 = dx * dx + dy * dy, dot = wx * dx + wy * dy;
+  const Q t = L2 == Q(0) || dot <= Q(0) ? Q(0) : dot >= L2 ? Q(1) : dot / L2;
+  const Q ex = wx - t * dx, ey = wy - t * dy;
+  return ex * ex + ey * ey;
+}
+
+Q cross(const QPoint& o, const QPoint& a, const QPoint& b) {
+  return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+}
+
+/// Whether the segment [a, b] meets the polygon w (counter-clockwise): its open interior when
+/// `open`, else the closed polygon. Each edge keeps the points p(t) = a + t (b - a) with
+/// cross(w_e, w_e+1, p(t)) > 0 (>= 0 when closed), an affine condition in t: the segment meets
+/// the polygon when the conditions leave some t of [0, 1] (Cyrus-Beck, exactly).
+bool segment_meets(const std::vector<QPoint>& w, const QPoint& a, const QPoint& b, bool open) {
+  Q lo(0), hi(1);
+  bool lo_open = false, hi_open = false;  // whether the bound itself is excluded
+  const size_t n = w.size();
+  for (size_t e = 0; e < n; ++e) {
+    const Q alpha = cross(w[e], w[(e + 1) % n], a), beta = cross(w[e], w[(e + 1) % n], b) - alpha;
+    // alpha + beta t > 0 (open) or >= 0.
+    if (beta == Q(0)) {
+      if (open ? !(alpha > Q(0)) : alpha < Q(0)) return false;
+      continue;
+    }
+    const Q t = -alpha / beta;
+    if (beta > Q(0)) {  // t > bound
+      if (t > lo || (t == lo && open)) lo = t, lo_open = open;
+    } else if (t < hi || (t == hi && open)) {  // t < bound
+      hi = t, hi_open = open;
+    }
+  }
+  return lo < hi || (lo == hi && !lo_open && !hi_open);
+}
+
+/// The clearance in rationals when the pose turns by nothing (its rotation is the identity): a
+/// collision where the path meets the object's interior (r = 0) or the object (r > 0), else the
+/// sign of the squared distance from the path to the polygon minus r^2 (0: touching, exactly).
+int exact_clearance(const Frame& f, const QPoint& a, const QPoint& b, const Pose3& p, double* dist) {
+  std::vector<QPoint> w;
+  for (const auto& v : f.vertices) w.push_back({v[0] + p.x, v[1] + p.y});
+  if (segment_meets(w, a, b, false)) {
+    *dist = 0;
+    // Through the interior: a collision; along the boundary only: a contact for r = 0.
+    return f.radius == Q(0) && !segment_meets(w, a, b, true) ? 0 : -1;
+  }
+  const size_t n = w.size();
+  Q best = point_segment_d2(a, w[0], w[1 % n]);
+  for (size_t e = 0; e < n; ++e) {
+    const QPoint& u = w[e];
+    const QPoint& v = w[(e + 1) % n];
+    best = std::min({best, point_segment_d2(a, u, v), point_segment_d2(b, u, v), point_segment_d2(u, a, b)});
+  }
+  *dist = std::sqrt(std::max(0.0, best.doubleValue()));
+  const Q margin = best - f.radius * f.radius;
+  return margin > Q(0) ? 1 : margin < Q(0) ? -1 : 0;
+}
+
 }  // namespace
 
 /// Clearance of the disc path [a, b] from the object at pose p: sign of dist - r
-/// (1 clear, -1 hits, 0 touching or undecided).
+/// (1 clear, -1 hits, 0 touching (exact: a pose that does not turn), 2 undecided).
 int approach_clearance(const Frame& f, const QPoint& a, const QPoint& b, const Pose3& p, double* dist) {
-  return decide([&] {
+  if (p.theta == Q(0)) return exact_clearance(f, a, b, p, dist);
+  const int sign = decide([&] {
     const Mpfi th(p.theta), c = Mpfi::cos(th), s = Mpfi::sin(th);
     const Mpfi X(p.x), Y(p.y);
     const size_t n = f.vertices.size();
@@ -72,6 +134,7 @@ int approach_clearance(const Frame& f, const QPoint& a, const QPoint& b, const P
     *dist = std::sqrt(std::max(0.0, best.mid()));
     return margin.sign();
   });
+  return sign == 0 ? 2 : sign;
 }
 
 /// Penetration of a disc of radius r centred at the rational point c into the object at pose p:

@@ -8,7 +8,8 @@
 namespace ics::certify::exact {
 
 /// Clearance of the disc path [a, b] from the object at pose p: sign of dist - r
-/// (1 clear, -1 hits, 0 touching or undecided); *dist its approximate distance.
+/// (1 clear, -1 hits, 0 touching, decided exactly where the pose does not turn, 2 undecided:
+/// touching or too close to call at 16384 bits); *dist its approximate distance.
 int approach_clearance(const Frame& f, const QPoint& a, const QPoint& b, const Pose3& p, double* dist);
 
 /// The exact collision witness of an approach from a to b: brackets of the entry and exit of

@@ -327,6 +327,17 @@ bool Checker<NT>::pair_apart(int i, int j, const Orientation& e, const Motion& m
 }
 
 template <class NT>
+bool Checker<NT>::pair_apart_arc(int i, int j, const Box& box, const Motion& m, const DPoint& n) const {
+  const std::vector<V2<NT>> es = arc_corners<NT>(box);
+  if (es.empty()) return false;
+  const MotionNT<NT> mn(m);
+  const V2<NT> w = vsub(mn.at(i, box.s0), mn.at(j, box.s0)), nn{dnum<NT>(n[0]), dnum<NT>(n[1])};
+  for (const V2<NT>& e : es)
+    if (!apart_along<NT>(diff_, two_r_, unrotate(e, w), nn)) return false;
+  return true;
+}
+
+template <class NT>
 bool Checker<NT>::pair_meets(int i, int j, const Box& box, const Motion& m) const {
   const std::vector<V2<NT>> es = arc_corners<NT>(box);
   return !es.empty() && pair_meets_at(diff_, two_r_, r_zero_, es, MotionNT<NT>(m), box, i, j);

@@ -109,6 +109,12 @@ class Checker {
   /// three C-obstacles (a hole) when it is not empty, and its corners lie in all three when it is
   /// (a jam).
   bool triangle_hole(const Box& box, const Motion& m, const std::array<int, 3>& edges) const;
+  /// Pair (i, j) apart along n at every orientation of the box's arc (at s = box.s0): the margin
+  /// n . x - h(n) - 2r |n| is affine in x = R(-theta)(Q_i - Q_j), which is linear in (cos, sin),
+  /// so its sign at the three corners of the arc's triangle holds on the arc. For an orientation
+  /// known only to lie in an arc: the pose angle of a plan's start, a double whose rotation is not
+  /// rational.
+  bool pair_apart_arc(int i, int j, const Box& box, const Motion& m, const DPoint& n) const;
   /// pair_apart with n the exact outward normal of edge e of P - P (a double n loses, to first
   /// order in its rounding, more than a pair 1e-20 apart has).
   bool pair_apart_edge(int i, int j, const Orientation& e, const Motion& m, double s, int edge) const;

@@ -226,6 +226,32 @@ std::optional<double> start_hole(Prover& pr, const Motion& m, const exact::Pose3
   return std::nullopt;
 }
 
+/// The escape path of a proven refutation at s* of m (floating point, for people and the
+/// sampled check): from the object's pose `pose` (the scene's; unset: the hole's centre at
+/// theta_ref). Found in the local frame (the kernel's scene about the object's vertex mean: in
+/// the user's doubles a 1e-3 object whose frame's origin is 1.4e6 away left the path search
+/// crawling for over ten minutes), written as poses of the scene's object frame.
+void add_escape_path(Prover& pr, const Motion& m, double s_star, const k::Pose* pose, double theta_ref, Witness& wt) {
+  k::Scene esc = pr.scene_at(m, s_star);
+  if (pose) {
+    esc.object_pose = pr.frame().kernel_pose(*pose, pr.body());
+  } else {
+    const k::CompleteSlices sl(esc);
+    k::OffsetFit fit;
+    sl.jam_margin(theta_ref, &fit);
+    esc.object_pose = sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref);
+  }
+  k::PathFrame frame;
+  frame.lever = std::hypot(pr.body().centroid[0].doubleValue(), pr.body().centroid[1].doubleValue());
+  frame.to_target = [&](const k::Pose& p) { return pr.frame().world_pose(p, pr.body()); };
+  const k::Pose first = pose ? *pose : frame.to_target(esc.object_pose);
+  const k::EscapePath path = k::in_frame(esc, k::escape_path(esc), first, frame);
+  if (path.status == k::EscapeStatus::Found)
+    for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
+  else
+    wt.note += "; no escape path is written: " + path.message;
+}
+
 /// A step refuted: `hole_until(s*)` shows the hole at orientation theta_ref is the object's up to
 /// s* (it returns a note, or nothing when it cannot); then at s* no common point from there to an
 /// orientation where a pair is proven apart. `pose_scene`: the object's pose for the escape path
@@ -241,6 +267,7 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
   if (s_break && *s_break >= s_fail)
     for (double frac : {1e-3, 1e-2, 5e-2, 0.2}) candidates.push_back(*s_break + frac * (1 - *s_break));
   for (double frac : {0.5, 1e-1, 1e-3, 1e-5, 1e-7, 1.0}) candidates.push_back(s_fail + frac * (1 - s_fail));
+  if (m.k < 0) candidates = {s_fail};  // the discs still (the start): one configuration
   // The escape proven at s* through pair (i, j) apart at th: the hole at theta_ref is the
   // object's up to s* and no point is common to all three from there to th.
   auto escape = [&](double s_star, double th, int i, int j, double amount,
@@ -262,33 +289,11 @@ std::optional<Witness> refute(Prover& pr, const Motion& m, double theta_ref, dou
       const k::Scene world = pr.world_scene_at(m, s_star);
       wt.disc_x = world.discs[m.k].x(), wt.disc_y = world.discs[m.k].y();
     }
-    if (with_path) {
-      // Found in the local frame (the kernel's scene about the object's vertex mean: in the
-      // user's doubles a 1e-3 object whose frame's origin is 1.4e6 away left the path search
-      // crawling for over ten minutes), written as poses of the scene's object frame.
-      k::Scene esc = pr.scene_at(m, s_star);
-      if (pose) {
-        esc.object_pose = pr.frame().kernel_pose(*pose, pr.body());
-      } else {
-        const k::CompleteSlices sl(esc);
-        k::OffsetFit fit;
-        sl.jam_margin(theta_ref, &fit);
-        esc.object_pose = sl.scene_pose(k::rotate(theta_ref, fit.u), theta_ref);
-      }
-      k::PathFrame frame;
-      frame.lever = std::hypot(pr.body().centroid[0].doubleValue(), pr.body().centroid[1].doubleValue());
-      frame.to_target = [&](const k::Pose& p) { return pr.frame().world_pose(p, pr.body()); };
-      const k::Pose first = pose ? *pose : frame.to_target(esc.object_pose);
-      const k::EscapePath path = k::in_frame(esc, k::escape_path(esc), first, frame);
-      if (path.status == k::EscapeStatus::Found)
-        for (const k::Pose& p : path.path) wt.path.push_back({p.x, p.y, p.theta});
-      else
-        wt.note += "; no escape path is written: " + path.message;
-    }
+    if (with_path) add_escape_path(pr, m, s_star, pose, theta_ref, wt);
     return wt;
   };
   for (const double candidate : candidates) {
-    const double s_star = std::min(1.0, candidate + 1e-12);
+    const double s_star = m.k < 0 ? candidate : std::min(1.0, candidate + 1e-12);
     const k::Scene sc = pr.scene_at(m, s_star);
     const k::CompleteCage c = k::hole_interval(sc, theta_ref);
     if (c.status != k::CompleteStatus::Escapes || c.reason != k::EscapeReason::Opening) continue;
@@ -441,6 +446,69 @@ std::optional<Slab> prove_start(Prover& pr, const std::array<QPoint, 3>& q, cons
   return std::nullopt;
 }
 
+
+/// The start refuted exactly (approach steps that leave the object uncaged): a pair proven apart
+/// at every orientation of an arc holding the object's (then the nerve of the three C-obstacles
+/// has no cycle, the free slice at the object's orientation is one unbounded region, and the
+/// object translates away), or the object proven enclosed in the hole at its orientation (S)
+/// and that hole proven to open (refute, the discs still). Nothing when neither is proven.
+/// `p0`: the object's pose in the scene (the escape path's first pose).
+std::optional<Witness> refute_start(Prover& pr, const std::array<QPoint, 3>& q, const exact::Pose3& pose,
+                                    double theta0, const k::Pose& p0, bool with_path) {
+  pr.new_budget();
+  Motion still;
+  still.q = q;
+  const k::Scene sc = pr.scene_at(still, 0);
+  const k::CompleteSlices sl(sc);
+  std::array<int, 3> order{0, 1, 2};
+  auto margin = [&](int kk) { return sl.pair_margin(kPairs[kk][0], kPairs[kk][1], theta0); };
+  std::sort(order.begin(), order.end(), [&](int x, int y) { return margin(x) < margin(y); });
+  for (const int kk : order) {
+    const int i = kPairs[kk][0], j = kPairs[kk][1];
+    if (!(margin(kk) < 0)) break;
+    // The direction that separates: from the nearest point of P - P (floating point).
+    const DPoint n = outward(sl.difference_body(), k::rotate(-theta0, sl.discs()[i] - sl.discs()[j]));
+    for (const double eps : {1e-9, 1e-12, 1e-15}) {
+      Box box;
+      box.a = orientation(theta0 - eps);
+      box.b = orientation(theta0 + eps);
+      if (!angle_inside(pose, box.a, box.b)) continue;
+      if (!pr.prove([&](const auto& ch) { return ch.pair_apart_arc(i, j, box, still, n); }, true)) continue;
+      Witness w;
+      w.kind = "escape";
+      w.theta = theta0;
+      w.i = i, w.j = j;
+      w.amount = -margin(kk);
+      w.note = "at the start discs " + std::to_string(i) + " and " + std::to_string(j) +
+               " are proven apart at every orientation of an arc holding the object's (exact): the free space at "
+               "its orientation is one unbounded region, the object translates away";
+      if (with_path) add_escape_path(pr, still, 0, &p0, theta0, w);
+      return w;
+    }
+  }
+  // Enclosed in the hole at its orientation, which opens.
+  std::optional<Witness> w = refute(pr, still, theta0, 0, &p0, with_path, [&](double) -> std::optional<std::string> {
+    std::array<DPoint, 3> at;
+    for (int kk = 0; kk < 3; ++kk) at[kk] = pr.pair_point(sc, theta0, kPairs[kk][0], kPairs[kk][1]);
+    if (!start_enclosed(pr.body(), q, pose, at)) return std::nullopt;
+    if (!start_hole(pr, still, pose, theta0, 0)) return std::nullopt;
+    return std::string();
+  });
+  if (w) {
+    char buf[300];
+    std::snprintf(buf, sizeof buf,
+                  "at the start the object is enclosed in the hole at its orientation (proven), and no point is "
+                  "common to the three C-obstacles from there to theta = %.9g, where discs %d and %d are proven "
+                  "apart: the hole opens, the object can leave",
+                  w->theta, w->i, w->j);
+    const std::string rest = w->note.find("; no escape path") == std::string::npos
+                                 ? std::string()
+                                 : w->note.substr(w->note.find("; no escape path"));
+    w->note = buf + rest;
+  }
+  return w;
+}
+
 }  // namespace
 
 namespace {
@@ -470,19 +538,22 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
   const bool start_ok = slab.has_value();
   if (!start_ok) {
     const k::CompleteCage& c = at_start;
-    // Refuted where the kernel finds no cage at the start, undecided where it does and the
-    // certificates could not prove it.
-    rep.start = c.caged() ? Verdict::Undecided : Verdict::Refuted;
-    // As for the paper's criterion: a plan that starts uncaged needs approach steps.
+    // As for the paper's criterion: a plan that starts uncaged needs approach steps (a check of
+    // the input, in floating point).
     if (!c.caged() && first == 0)
       throw io::InputError("steps", "the plan does not start caged (complete criterion: " + c.message +
                                         ") and has no approach steps");
-    Witness w = c.caged() ? unproven("the start could not be proven caged", 0) : Witness{};
-    if (!c.caged()) {
-      w.kind = "not-caged";
-      w.note = c.message;
-      w.theta = theta0;
-    }
+    // Refuted only where an escape is proven; the kernel's word that the start is not caged was
+    // taken for a refutation, and at 1e6 or 1e-3 its tolerance can be wrong either way.
+    const std::optional<Witness> escape =
+        c.caged() ? std::optional<Witness>() : refute_start(pr, q, pose, theta0, start_scene.object_pose, options.escape_paths);
+    rep.start = escape ? Verdict::Refuted : Verdict::Undecided;
+    Witness w = escape ? *escape
+                : c.caged() ? unproven("the start could not be proven caged", 0)
+                            : unproven("floating point finds the start not caged (" + c.message +
+                                           "), but no escape could be proven exactly",
+                                       0);
+    w.theta = theta0;
     rep.start_witness = w;
     rep.verdict = rep.start;
     rep.first_failure = static_cast<int>(first);

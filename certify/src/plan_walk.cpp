@@ -203,13 +203,21 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
     double dist = 0;
     const int clear = approach_clearance(f, q[st.disc], to, nominal, &dist);
     sr.min_margin = dist - f.radius.doubleValue();
-    if (clear <= 0) {
-      sr.verdict = Verdict::Refuted;
+    if (clear == 0) {
+      // Touching the object (exactly), never overlapping it: an approach from a grasp's contact.
+      // Contacts are allowed (the caged steps start and end in them), so it is clear.
+      sr.min_margin = 0;
+    } else if (clear != 1) {
+      // A collision (-1), or a contact that intervals cannot tell from one (2: undecided).
+      sr.verdict = clear < 0 ? Verdict::Refuted : Verdict::Undecided;
       Witness w;
       w.kind = clear < 0 ? "collision" : "undecided-collision";
       w.amount = -sr.min_margin;
       w.s = 1;
       collision_witness(f, q[st.disc], to, nominal, w);
+      if (clear == 2)
+        w.note = "the disc comes within the rounding of the object's pose: intervals at 16384 bits cannot tell a "
+                 "contact from an overlap";
       const double ax = q[st.disc][0].doubleValue(), ay = q[st.disc][1].doubleValue();
       w.disc_x = ax + w.s * (to[0].doubleValue() - ax);
       w.disc_y = ay + w.s * (to[1].doubleValue() - ay);
@@ -217,7 +225,7 @@ Report certify_plan(const io::PlanSpec& plan, const CertifyOptions& options) {
     }
     q[st.disc] = to;
     rep.steps.push_back(sr);
-    if (sr.verdict == Verdict::Refuted && !rep.first_failure) rep.first_failure = sr.index;
+    if (!caged(sr.verdict) && !rep.first_failure) rep.first_failure = sr.index;
     rep.verdict = worse(rep.verdict, sr.verdict);
   }
   const bool had_approach = i > 0;

@@ -108,6 +108,36 @@ TEST_CASE("exact: an approach through the object is refuted, around it certified
   CHECK(bad.steps[0].witness->kind == "collision");
 }
 
+TEST_CASE("regression: an approach leaving an exact contact was refuted as an undecided collision", "[certify]") {
+  // kTriangle's disc 0 touches edge 0 at its midpoint (r = 0, exactly). Moving it away, or along the
+  // edge, keeps it clear of the object's interior: touching is no collision (the caged steps start
+  // and end in contacts). The intervals could not tell the contact from an overlap, and the step
+  // was `refuted` with the kind "undecided-collision"; at a pose that does not turn the clearance
+  // is rational and decided exactly.
+  for (const char* to : {R"([2, -1])", R"([4, 0])", R"([5, 0])"}) {
+    INFO("to " << to);
+    const certify::Report rep = certify::certify_plan(
+        parse(plan_text(kTriangle, std::string(R"({"disc": 0, "to": )") + to + R"(, "approach": true}, {"disc": 0, "to": [2, 0]})")));
+    REQUIRE(rep.steps.size() == 2);
+    CHECK(rep.steps[0].verdict == Verdict::Certified);
+    CHECK(rep.steps[0].min_margin == 0.0);
+    CHECK(!rep.steps[0].witness);
+  }
+  // Into the object by 1e-30: a collision, refuted.
+  const certify::Report in = certify::certify_plan(
+      parse(plan_text(kTriangle, R"({"disc": 0, "to": [2, "1e-30"], "approach": true}, {"disc": 0, "to": [2, 0]})")));
+  CHECK(in.steps[0].verdict == Verdict::Refuted);
+  REQUIRE(in.steps[0].witness);
+  CHECK(in.steps[0].witness->kind == "collision");
+  // A quadrilateral's diagonal, through two vertices from outside to outside (no end inside, no
+  // proper crossing of an edge): a collision.
+  const std::string quad = R"("polygon": [[0,0],[3,0],[2,2],[0,1]], "disc_radius": 0, "object_pose": [0,0,0],
+    "discs": [[-1,-1],[3,2],[1,2]], "contact_edges": [0,1,2])";
+  const certify::Report diagonal =
+      certify::certify_plan(parse(plan_text(quad, R"({"disc": 0, "to": [3, 3], "approach": true}, {"disc": 0, "to": [1, 0]})")));
+  CHECK(diagonal.steps[0].verdict == Verdict::Refuted);
+}
+
 TEST_CASE("exact: planner plans are certified as written, r = 0 and r > 0", "[certify][property]") {
   for (double r : {0.0, 0.05}) {
     const planner::PlanResult pr = planner::plan_manipulation(planner::paper_demo_scene(r), planner::paper_demo_goal(), {});

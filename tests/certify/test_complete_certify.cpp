@@ -1147,6 +1147,59 @@ TEST_CASE("regression: a complete plan whose first moves slide a disc from an im
   CHECK(flooded >= 3);
 }
 
+TEST_CASE("regression: approach steps that leave the object uncaged were refuted by floating point",
+          "[certify][complete][soundness]") {
+  // The unit triangle, r = 1/20, discs 0.01 off its edges' midpoints; an approach step takes disc 0
+  // down to y, then one caged step. The start (after the approach) was `refuted` whenever the
+  // kernel's floating-point test found no cage, with a witness "not-caged" and no path. Now it is
+  // refuted only by a proof: a pair apart on an arc of orientations holding the object's (y = -1),
+  // or the object enclosed in its hole and the hole proven to open (y = -1/2); the witness is an
+  // escape with its path. The flood fill of free (x, y, theta) cells decides each start
+  // independently; the path is checked by sampling.
+  const std::string scene = R"("polygon": [[0, 0], [1, 0], ["1/2", "0.8660254037844386"]], "disc_radius": "1/20",
+    "object_pose": [0, 0, 0], "contact_edges": [0, 1, 2],
+    "discs": [["0.5", "-0.06"], ["0.80196152422706632", "0.46301270189221932"],
+              ["0.19803847577293368", "0.46301270189221932"]])";
+  struct Case {
+    const char* y;
+    Verdict start;
+    const char* how;  ///< what the witness's note says
+  };
+  for (const Case& c : {Case{"-1", Verdict::Refuted, "proven apart at every orientation of an arc"},
+                        Case{"-1/2", Verdict::Refuted, "enclosed in the hole at its orientation"},
+                        Case{"-1/5", Verdict::Certified, ""}}) {
+    INFO("disc 0 to y = " << c.y);
+    const io::PlanSpec plan = io::parse_plan(io::parse_json(
+        std::string(R"({"format": "ics-plan/1", "criterion": "complete", "scene": {)") + scene +
+        R"(}, "steps": [{"disc": 0, "to": ["1/2", ")" + c.y + R"("], "approach": true},
+                        {"disc": 0, "to": ["1/2", "-0.15"]}]})"));
+    const kernel::Scene at = scene_before_step(plan, 1);
+    const double d = kernel::diameter(at.polygon);
+    const oracle::FloodResult fr = oracle::flood_cage(at, 2e-3 * d, 900, 1.5 * d + 1.0, 4000000);
+    CHECK(fr.verdict == (c.start == Verdict::Refuted ? oracle::FloodVerdict::Escapes : oracle::FloodVerdict::Caged));
+    const certify::Report rep = certify::certify_plan(plan);
+    CHECK(rep.steps[0].verdict == Verdict::Certified);  // the approach keeps clear
+    CHECK(rep.start == c.start);
+    if (c.start != Verdict::Refuted) {
+      CHECK(certify::caged(rep.verdict));
+      continue;
+    }
+    CHECK(rep.verdict == Verdict::Refuted);
+    REQUIRE(rep.start_witness);
+    const certify::Witness& w = *rep.start_witness;
+    CHECK(w.kind == "escape");
+    CHECK(w.note.find(c.how) != std::string::npos);
+    CHECK(w.s == 0.0);
+    CHECK((w.i == 0 || w.j == 0));  // the pair that parts holds the disc pulled away
+    REQUIRE(w.path.size() >= 2);
+    CHECK(w.path.front()[0] == 0.0);  // from the object's pose
+    CHECK(w.path.front()[2] == 0.0);
+    const oracle::PathCheck pc = sampled_path(at, w);
+    CHECK(pc.min_clearance > -1e-12);
+    CHECK(pc.end_distance > 2.9 * d);
+  }
+}
+
 TEST_CASE("complete certifier: the paper's steps then the boxes never certify a plan that lets the object go",
           "[certify][complete][soundness]") {
   const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) + "/hexagon-complete-plan-slides-from-grasp.json");
