@@ -96,16 +96,22 @@ struct JamWalk {
 /// `check`: how a secant step's crossing is made the first one (jam_walk.cpp): Sampled (three
 /// samples before it past 32 Lipschitz steps: the motion walks, calibrated on it) or Covered
 /// (Lipschitz steps cover the way to it: the static test, whose walks start at a hole's peak).
+/// `bounded`: a walk falling to its level (sign +1) also steps as far as a lower bound of the
+/// margin from each fit stays above the level (a first harmonic in theta: the Farkas weights of
+/// the fit's contacts, jam_walk.cpp), when that is farther than the Lipschitz step; where one
+/// basis of contacts lasts the bound is the margin, and a shallow, wide hole is crossed in a few
+/// steps instead of thousands. Used by the motion walks (complete MaxICS); the static test and
+/// hole_interval, whose slabs the certifier's proofs were tuned on, keep Lipschitz steps.
 enum class SecantCheck { Sampled, Covered };
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
                  double sign, int* evaluations, const FitHint* start = nullptr,
-                 SecantCheck check = SecantCheck::Sampled);
+                 SecantCheck check = SecantCheck::Sampled, bool bounded = false);
 
 /// The same walk on max(jam margin of `first`, jam margin of `second`) (sign +1): the first
 /// orientation where both configurations are jammed to below the level. For a step of one disc
 /// along a line these are the step's two ends, and the jam margin at a fixed orientation is
 /// convex in the travel (docs/math.md, section 7), so there it stays below the level
-/// throughout the step. `went_negative` follows `first`.
+/// throughout the step. `went_negative` follows `first`. Bounded (walk_jam).
 JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,
                        double length, double level, double eta, int* evaluations,
                        const FitHint* start_first = nullptr, const FitHint* start_second = nullptr);

@@ -133,7 +133,8 @@ std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, dou
     // Inside: to where the margin falls to -2 eta; outside: to where it climbs back to -eta
     // (walk_jam stops where sign * margin <= level + tolerance).
     const complete_detail::JamWalk w = inside
-        ? complete_detail::walk_jam(sl, theta, +1, b - theta, -2.5 * eta, 0.5 * eta, 1.0, evaluations, &hint)
+        ? complete_detail::walk_jam(sl, theta, +1, b - theta, -2.5 * eta, 0.5 * eta, 1.0, evaluations, &hint,
+                                    complete_detail::SecantCheck::Sampled, true)
         : complete_detail::walk_jam(sl, theta, +1, b - theta, 0.5 * eta, 0.5 * eta, -1.0, evaluations, &hint);
     if (!std::isfinite(w.t)) break;
     theta += std::max(w.t, 1e-15);

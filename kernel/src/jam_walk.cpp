@@ -7,6 +7,91 @@
 namespace ics::kernel::complete_detail {
 
 namespace {
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+/// A lower bound of the jam margin for every orientation, from the fit at one: a cos + b sin + c.
+/// For unit directions n_i and weights w_i >= 0 with sum w_i n_i = 0, every translation tau has
+/// max_i sd(x_i - tau, P) >= sum w_i (n_i . x_i - h(n_i)) (sd(y, P) >= n . y - h(n), h the support
+/// function of P; the tau terms cancel), with x_i = R(-theta) Q_i, so n_i . x_i is a first harmonic
+/// in theta. The directions are the outward normals of the discs' nearest features at the fit
+/// (weights mu_i = n_{i+1} x n_{i+2}, all of one sign: three contacts; the bound is the margin
+/// itself there when the three are active), or a pair's most opposite ones made exactly opposite
+/// (two contacts). Where one basis of contacts lasts, the bound is the margin: a walk steps to
+/// where the bound reaches its level instead of by Lipschitz steps across a shallow, wide hole.
+struct JamBound {
+  bool valid = false;
+  double a = 0, b = 0, c = 0;
+  double at(double theta) const { return a * std::cos(theta) + b * std::sin(theta) + c; }
+};
+
+JamBound jam_bound(const CompleteSlices& sl, double theta, const OffsetFit& fit) {
+  JamBound out;
+  const std::vector<Vec2>& poly = sl.polygon();
+  auto support = [&](const Vec2& n) {
+    double h = -INFINITY;
+    for (const Vec2& v : poly) h = std::max(h, n.dot(v));
+    return h;
+  };
+  Vec2 n[3];
+  for (int i = 0; i < 3; ++i) {
+    const Vec2 x = rotate(-theta, sl.discs()[i]) - fit.u;
+    bool vertex = false;
+    int index = 0;
+    signed_distance_feature(poly, x, &vertex, &index);
+    if (vertex) {
+      n[i] = x - poly[index];
+      if (!(n[i].norm() > 0)) return out;
+      n[i].normalize();
+    } else {
+      const Vec2 e = poly[(index + 1) % poly.size()] - poly[index];
+      n[i] = Vec2(e.y(), -e.x()).normalized();
+    }
+  }
+  double mu[3], w[3];
+  for (int i = 0; i < 3; ++i) mu[i] = cross(n[(i + 1) % 3], n[(i + 2) % 3]);
+  Vec2 dir[3];
+  if ((mu[0] > 0 && mu[1] > 0 && mu[2] > 0) || (mu[0] < 0 && mu[1] < 0 && mu[2] < 0)) {
+    const double sum = mu[0] + mu[1] + mu[2];
+    for (int i = 0; i < 3; ++i) w[i] = mu[i] / sum, dir[i] = n[i];
+  } else {
+    int bi = 0, bj = 1;
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j)
+        if (n[i].dot(n[j]) < n[bi].dot(n[bj])) bi = i, bj = j;
+    const Vec2 d = n[bi] - n[bj];
+    if (!(d.norm() > 1.0)) return out;  // no two nearly opposite: no useful bound
+    const int k = 3 - bi - bj;
+    w[bi] = w[bj] = 0.5, w[k] = 0;
+    dir[bi] = d.normalized(), dir[bj] = -dir[bi], dir[k] = Vec2::Zero();
+  }
+  // n . R(-theta) q = (R(theta) n) . q = cos (n . q) + sin (n x q).
+  out.c = -sl.radius();
+  for (int i = 0; i < 3; ++i) {
+    if (w[i] == 0) continue;
+    const Vec2& q = sl.discs()[i];
+    out.a += w[i] * dir[i].dot(q);
+    out.b += w[i] * cross(dir[i], q);
+    out.c -= w[i] * support(dir[i]);
+  }
+  out.valid = std::isfinite(out.a) && std::isfinite(out.b) && std::isfinite(out.c);
+  return out;
+}
+
+/// The largest t <= length with bound(from + sigma t') > target for every t' in [0, t) (0 when
+/// it is not above the target at from).
+double bound_step(const JamBound& bd, double from, double sigma, double target, double length) {
+  if (!bd.valid || !(bd.at(from) > target)) return 0.0;
+  // a cos + b sin = R cos(theta - phi): above target - c until the phase reaches +-acos(k).
+  const double R = std::hypot(bd.a, bd.b), k = (target - bd.c) / R;
+  if (!(R > 0) || k < -1) return length;  // above the target everywhere
+  const double phi = std::atan2(bd.b, bd.a), half = std::acos(std::min(1.0, k));
+  // Phase psi = theta - phi, moving by sigma: above while |psi| < half (cos psi > k), as at from.
+  const double psi = std::remainder(from - phi, 2 * M_PI);
+  const double to = sigma > 0 ? half - psi : psi + half;
+  // Rounding: stop a little short (the margin itself is evaluated there).
+  return std::clamp(to * (1 - 1e-9) - 1e-15, 0.0, length);
+}
+
 /// The jam margin of one configuration; probes start from the fit where the walk last stood.
 struct SliceField {
   const CompleteSlices& sl;
@@ -28,7 +113,13 @@ struct SliceField {
     hint.tau = rotate(theta, last.u);
     hint.basis = last.contacts;  // copy-assigned: reuses the hint's storage
     hint.set = true;
+    anchored = theta;
   }
+  /// How far the walk may go from the anchor without the margin reaching `target` (jam_bound).
+  double bound_step(double sigma, double target, double length) const {
+    return ics::kernel::complete_detail::bound_step(jam_bound(sl, anchored, last), anchored, sigma, target, length);
+  }
+  double anchored = 0;
 };
 
 /// The larger of the jam margins of two configurations (a step's two ends); `negative` follows
@@ -44,11 +135,15 @@ struct JointField {
     return std::max(ja, jb);
   }
   void anchor(double theta) { a.anchor(theta), b.anchor(theta); }
+  /// The larger is above the target where either is (JamBound, for each).
+  double bound_step(double sigma, double target, double length) const {
+    return std::max(a.bound_step(sigma, target, length), b.bound_step(sigma, target, length));
+  }
 };
 
 template <class Field>
 JamWalk walk_field(Field& field, double from, double sigma, double length, double level, double eta, double sign,
-                   int* evaluations, SecantCheck check = SecantCheck::Sampled) {
+                   int* evaluations, SecantCheck check = SecantCheck::Sampled, bool bounded = false) {
   JamWalk w;
   const double lj = std::max(field.lipschitz(), 1e-300);
   auto g = [&](double t, OffsetFit* fit) {
@@ -137,7 +232,15 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
       w.value = v, w.fit = fit;
       return w;
     }
-    const double step = (v - level) / lj;
+    double step = (v - level) / lj;
+    // Falling to the level (sign +1): as far as the margin's lower bound from this fit stays
+    // above the level, when that is farther. A step the bound covers is taken as it is: the
+    // crawl's probes ahead (64 steps) would jump past the dip the bound runs into.
+    bool covered = false;
+    if (bounded && sign > 0) {
+      const double bs = field.bound_step(sigma, level + eta, length - t);
+      if (bs > step) step = bs, covered = true;
+    }
     if (std::isfinite(prev_v) && v < prev_v) {
       const double guess = 1.05 * (v - level) * (t - prev_t) / (prev_v - v);
       if (guess > step && t + guess <= length) {
@@ -146,7 +249,7 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
         if (v2 - level <= eta) return first_of(t, v, t + guess, v2, f2);
       }
     }
-    if (step < 1e-6 && length - t > step) {
+    if (!covered && step < 1e-6 && length - t > step) {
       // Crawling: probe ahead. Rising: check the midpoint and jump (the next probe twice as far).
       // Falling: a shallow well; bracket it by doubling until the margin climbs back to v, then
       // find its minimum by golden section and jump over it if that stays above the level.
@@ -194,9 +297,9 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
 }  // namespace
 
 JamWalk walk_jam(const CompleteSlices& sl, double from, double sigma, double length, double level, double eta,
-                 double sign, int* evaluations, const FitHint* start, SecantCheck check) {
+                 double sign, int* evaluations, const FitHint* start, SecantCheck check, bool bounded) {
   SliceField field{sl, start ? *start : FitHint{}, {}};
-  return walk_field(field, from, sigma, length, level, eta, sign, evaluations, check);
+  return walk_field(field, from, sigma, length, level, eta, sign, evaluations, check, bounded);
 }
 
 JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second, double from, double sigma,
@@ -204,7 +307,7 @@ JamWalk walk_jam_joint(const CompleteSlices& first, const CompleteSlices& second
                        const FitHint* start_second) {
   JointField field{{first, start_first ? *start_first : FitHint{}, {}},
                    {second, start_second ? *start_second : FitHint{}, {}}};
-  return walk_field(field, from, sigma, length, level, eta, 1.0, evaluations);
+  return walk_field(field, from, sigma, length, level, eta, 1.0, evaluations, SecantCheck::Sampled, true);
 }
 
 }  // namespace ics::kernel::complete_detail

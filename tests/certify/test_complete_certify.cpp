@@ -673,10 +673,37 @@ TEST_CASE("regression: a complete plan whose closing move crushes a hole split o
   REQUIRE(rs.first_failure);
   CHECK(*rs.first_failure == 7);
   // Planned again on 2026-12-20 (`ics plan --criterion complete`, the same scene and goal): 29
-  // moves, certified.
+  // moves, certified until 2026-12-21. Then the motion walk's scans stepped by the margin's
+  // harmonic lower bound (jam_walk.cpp) and saw what its Lipschitz steps and crawl probes had
+  // walked over: step 7 (disc 0) splits the object's hole near 0.39 rad (a band 0.02 rad wide)
+  // and the part above it vanishes at 0.838 of the move. The jam margins on a grid (no walk) show
+  // it: the part is there at 0.8375 (0.456 to 0.468 rad) and gone at 0.838.
   const io::PlanSpec again = io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-replanned.json");
   CHECK(again.steps.size() == 29);
-  CHECK(certify::certify_plan(again).verdict == Verdict::Certified);
+  const certify::Report ra = certify::certify_plan(again);
+  CHECK(ra.verdict == Verdict::Undecided);
+  REQUIRE(ra.first_failure);
+  CHECK(*ra.first_failure == 7);
+  REQUIRE(ra.steps[7].witness);
+  CHECK(ra.steps[7].witness->note.find("shrink to nothing") != std::string::npos);
+  CHECK(ra.steps[7].witness->s > 0.83);
+  CHECK(ra.steps[7].witness->s < 0.845);
+  {
+    const kernel::Scene before = scene_before_step(again, 7), after = scene_before_step(again, 8);
+    const int k = again.steps[7].disc;
+    auto largest_margin = [&](double f, double lo, double hi) {
+      kernel::Scene at = before;
+      at.discs[k] = before.discs[k] + f * (after.discs[k] - before.discs[k]);
+      const kernel::CompleteSlices sl(at);
+      double best = -INFINITY;
+      for (int i = 0; i <= 2000; ++i) best = std::max(best, sl.jam_margin(lo + (hi - lo) * i / 2000));
+      return best;
+    };
+    CHECK(largest_margin(0.5, 0.3, 0.5) > 0);      // one hole from -0.81 to 0.58 rad
+    CHECK(largest_margin(0.8, 0.377, 0.393) < 0);  // split by a band
+    CHECK(largest_margin(0.8375, 0.44, 0.48) > 0);
+    CHECK(largest_margin(0.838, 0.37, 0.6) < 0);   // the part above it gone
+  }
 }
 
 TEST_CASE("regression: a slab's end could not move in past a hole that was not the object's",
