@@ -227,8 +227,11 @@ ScanEnd scan(const CompleteSlices& sl, double theta0, double sigma, double limit
   // Covered: the walk starts at the object's orientation, often near the peak of its hole, where
   // a secant step can land past a jam band in the next hole (a hexagon's interval was reported
   // 1.5 rad too wide, across a band 0.11 deep).
+  // The static test's walks (Covered) step by the margin's lower bound too (walk_jam's
+  // `bounded`); hole_interval's (Sampled) keep Lipschitz steps: the certifier's slabs.
   const complete_detail::JamWalk w = complete_detail::walk_jam(sl, theta0, sigma, end, 0.0, tol_jam, 1.0, evaluations,
-                                                               nullptr, check);
+                                                               nullptr, check,
+                                                               check == complete_detail::SecantCheck::Covered);
   if (std::isfinite(w.t)) {
     out.end.kind = HoleEnd::Kind::Jam;
     out.end.theta = theta0 + sigma * w.t;
