@@ -23,7 +23,8 @@ ics_test(test_kernel
   kernel/test_complete_notes.cpp
   kernel/test_complete.cpp
   kernel/test_escape.cpp
-  kernel/test_offset_solver.cpp)
+  kernel/test_offset_solver.cpp
+  kernel/test_jam_bound.cpp)
 # The offset solver's internals (kernel/src/complete_internal.hpp).
 target_include_directories(test_kernel PRIVATE ${PROJECT_SOURCE_DIR}/kernel/src)
 ics_test(test_io io/test_number.cpp io/test_scene_io.cpp io/test_hostile.cpp)

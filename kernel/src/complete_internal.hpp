@@ -75,6 +75,27 @@ struct OffsetSolver {
 
 namespace ics::kernel::complete_detail {
 
+/// A lower bound of the jam margin for every orientation, from the fit at one: a cos + b sin + c.
+/// For unit directions n_i and weights w_i >= 0 with sum w_i n_i = 0, every translation tau has
+/// max_i sd(x_i - tau, P) >= sum w_i (n_i . x_i - h(n_i)) (sd(y, P) >= n . y - h(n), h the support
+/// function of P; the tau terms cancel), with x_i = R(-theta) Q_i, so n_i . x_i is a first harmonic
+/// in theta. The directions are the outward normals of the discs' nearest features at the fit
+/// (weights mu_i = n_{i+1} x n_{i+2}, all of one sign: three contacts; the bound is the margin
+/// itself there when the three are active), or a pair's most opposite ones made exactly opposite
+/// (two contacts). Where one basis of contacts lasts, the bound is the margin: a walk steps to
+/// where the bound reaches its level instead of by Lipschitz steps across a shallow, wide hole.
+struct JamBound {
+  bool valid = false;
+  double a = 0, b = 0, c = 0;
+  double at(double theta) const { return a * std::cos(theta) + b * std::sin(theta) + c; }
+};
+
+JamBound jam_bound(const CompleteSlices& sl, double theta, const OffsetFit& fit);
+
+/// The largest t <= length with bound(from + sigma t') > target for every t' in [0, t) (0 when
+/// it is not above the target at from), in closed form, stopping 1e-9 of the way short.
+double bound_step(const JamBound& bound, double from, double sigma, double target, double length);
+
 /// A walk in theta along the jam margin: the first t in [0, length] where
 /// sign * jam_margin(from + sigma t) - level <= eta.
 struct JamWalk {

@@ -1,4 +1,4 @@
-// Walks along the jam margin in theta: the first crossing of a level, with Lipschitz steps.
+// Walks along the jam margin in theta to the first crossing of a level: Lipschitz and bound steps.
 #include <algorithm>
 #include <cmath>
 
@@ -8,21 +8,7 @@ namespace ics::kernel::complete_detail {
 
 namespace {
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-/// A lower bound of the jam margin for every orientation, from the fit at one: a cos + b sin + c.
-/// For unit directions n_i and weights w_i >= 0 with sum w_i n_i = 0, every translation tau has
-/// max_i sd(x_i - tau, P) >= sum w_i (n_i . x_i - h(n_i)) (sd(y, P) >= n . y - h(n), h the support
-/// function of P; the tau terms cancel), with x_i = R(-theta) Q_i, so n_i . x_i is a first harmonic
-/// in theta. The directions are the outward normals of the discs' nearest features at the fit
-/// (weights mu_i = n_{i+1} x n_{i+2}, all of one sign: three contacts; the bound is the margin
-/// itself there when the three are active), or a pair's most opposite ones made exactly opposite
-/// (two contacts). Where one basis of contacts lasts, the bound is the margin: a walk steps to
-/// where the bound reaches its level instead of by Lipschitz steps across a shallow, wide hole.
-struct JamBound {
-  bool valid = false;
-  double a = 0, b = 0, c = 0;
-  double at(double theta) const { return a * std::cos(theta) + b * std::sin(theta) + c; }
-};
+}  // namespace
 
 JamBound jam_bound(const CompleteSlices& sl, double theta, const OffsetFit& fit) {
   JamBound out;
@@ -77,8 +63,6 @@ JamBound jam_bound(const CompleteSlices& sl, double theta, const OffsetFit& fit)
   return out;
 }
 
-/// The largest t <= length with bound(from + sigma t') > target for every t' in [0, t) (0 when
-/// it is not above the target at from).
 double bound_step(const JamBound& bd, double from, double sigma, double target, double length) {
   if (!bd.valid || !(bd.at(from) > target)) return 0.0;
   // a cos + b sin = R cos(theta - phi): above target - c until the phase reaches +-acos(k).
@@ -91,6 +75,8 @@ double bound_step(const JamBound& bd, double from, double sigma, double target, 
   // Rounding: stop a little short (the margin itself is evaluated there).
   return std::clamp(to * (1 - 1e-9) - 1e-15, 0.0, length);
 }
+
+namespace {
 
 /// The jam margin of one configuration; probes start from the fit where the walk last stood.
 struct SliceField {
