@@ -7,36 +7,15 @@
 #include "ics/kernel/escape.hpp"
 #include "ics/kernel/max_ics.hpp"
 #include "oracle.hpp"
+#include "release_pool.hpp"
 
 using namespace ics::kernel;
 
 namespace {
-struct Instance {
-  Scene scene;
-  int k;
-  Vec2 dir;
-};
+using Instance = ics::bench::Release;
 
-/// 3..12-gons, random immobilizing grasps (r = 0 and 0.03), releasing directions (seeded): 48.
 const std::vector<Instance>& instances() {
-  static const std::vector<Instance> pool = [] {
-    std::mt19937 rng(1213);
-    std::uniform_real_distribution<double> U(-1, 1), A(-M_PI / 2 + 0.2, M_PI / 2 - 0.2);
-    std::vector<Instance> out;
-    while (out.size() < 48) {
-      Scene s;
-      s.polygon = ics::oracle::random_convex_polygon(rng, 3 + static_cast<int>(out.size()) % 10);
-      s.object_pose = {U(rng), U(rng), M_PI * U(rng)};
-      if (!ics::oracle::random_immobilizing_grasp(rng, s, out.size() % 2 ? 0.0 : 0.03)) continue;
-      const int k = static_cast<int>(rng() % 3);
-      const Vec2 outward = -rotate(s.object_pose.theta, inward_normal(s.polygon, s.contact_edges[k]));
-      // One direction, drawn once: the one checked is the one benchmarked (they were two draws).
-      const Vec2 dir = rotate(A(rng), outward);
-      if (max_ics(s, k, dir).status != MaxIcsStatus::Ok) continue;
-      out.push_back({s, k, dir});
-    }
-    return out;
-  }();
+  static const std::vector<Instance> pool = ics::bench::release_pool();
   return pool;
 }
 
