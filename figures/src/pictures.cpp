@@ -53,8 +53,22 @@ void draw_scene(Svg& svg, const k::Scene& s, const std::string& caption, bool wi
       svg.circle(s.discs[i].x(), s.discs[i].y(), s.disc_radius,
                  std::string("fill:") + kDiscColour[i] + ";fill-opacity:0.35;stroke:" + kDiscColour[i]);
     svg.dot(s.discs[i].x(), s.discs[i].y(), 4, std::string("fill:") + kDiscColour[i]);
-    svg.text(s.discs[i].x(), s.discs[i].y(), "  disc " + std::to_string(i) + " (edge " + std::to_string(e) + ")",
-             std::string("font-size:12px;fill:") + kDiscColour[i]);
+    // The label on the disc's far side from the object (along its edge's outward normal), so
+    // that discs on different edges keep their labels apart (two discs level with each other,
+    // labelled to their right, wrote one label over the other).
+    // Where that side leaves no room before the plotting box's edge, above or below the disc.
+    const k::Vec2 out = -n, at = s.discs[i] + s.disc_radius * out;
+    const std::string label = "disc " + std::to_string(i) + " (edge " + std::to_string(e) + ")";
+    const double width = 0.56 * 12 * static_cast<double>(label.size()), x = svg.px(at.x());
+    auto fits = [&](int side) {
+      const double x0 = side > 0 ? x + 7 : side < 0 ? x - 7 - width : x - width / 2;
+      return x0 >= svg.box_left() && x0 + width <= svg.box_right();
+    };
+    int side = out.x() < -0.35 ? -1 : out.x() > 0.35 ? 1 : 0;
+    if (!fits(side)) side = fits(0) ? 0 : x - svg.box_left() > svg.box_right() - x ? -1 : 1;
+    const char* anchor = side < 0 ? "text-anchor:end;" : side > 0 ? "" : "text-anchor:middle;";
+    const double dy = side != 0 ? (out.y() < -0.35 ? 16 : out.y() > 0.35 ? -8 : 4) : (out.y() < 0 ? 18 : -10);
+    svg.text_px(x + 7 * side, svg.py(at.y()) + dy, label, std::string("font-size:12px;") + anchor + "fill:" + kDiscColour[i]);
   }
   svg.text_px(10, 20, caption, "font-size:14px");
 }

@@ -29,6 +29,15 @@ done
 "$ics" bench --quick --out "$tmp/bench" > /dev/null || echo "FAIL: bench"
 # The complete criterion's pictures: an escape path, capture regions (one 1e6 away).
 "$ics" escape "$data/pentagon-past-complete-maxics.json" --svg "$tmp/escape.svg" > /dev/null || echo "FAIL: escape"
+# Two discs level with each other (the unit triangle, disc 0 pulled away): their labels, both once
+# written to the right of the disc, overlapped.
+cat > "$tmp/level.json" <<'JSON'
+{"polygon": [[0, 0], [1, 0], ["1/2", "0.8660254037844386"]], "disc_radius": "1/20", "object_pose": [0, 0, 0],
+ "contact_edges": [0, 1, 2], "discs": [["1/2", "-1/2"], ["0.80196152422706632", "0.46301270189221932"],
+ ["0.19803847577293368", "0.46301270189221932"]]}
+JSON
+"$ics" escape "$tmp/level.json" --svg "$tmp/escape-level.svg" > /dev/null || echo "FAIL: escape level"
+"$ics" show "$tmp/level.json" --svg "$tmp/show-level.svg" > /dev/null || echo "FAIL: show level"
 "$ics" capture-region "$data/pentagon-loose.json" --fixed 0,1 --svg "$tmp/capture.svg" --grid 40 > /dev/null || echo "FAIL: capture"
 "$ics" capture-region "$tmp/far.json" --fixed 0,1 --svg "$tmp/capture-far.svg" --grid 30 > /dev/null || echo "FAIL: capture far"
 fail=0; n=0

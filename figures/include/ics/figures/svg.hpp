@@ -16,6 +16,9 @@ class Svg {
 
   double px(double x) const;
   double py(double y) const;
+  /// The plotting box's left and right ends, in pixels.
+  double box_left() const { return m_; }
+  double box_right() const { return w_ - mr_; }
   void line(double xa, double ya, double xb, double yb, const std::string& style);
   void polyline(const std::vector<std::pair<double, double>>& pts, const std::string& style);
   void polygon(const std::vector<std::pair<double, double>>& pts, const std::string& style);
