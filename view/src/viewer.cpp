@@ -205,10 +205,14 @@ function build() {
     document.getElementById("mouse").textContent = "(" + fmt(x) + ", " + fmt(y) + ")"; });
   // The step list.
   let h = '<tr><th>#</th><th>disc</th><th>move</th><th>verdict</th><th>min margin</th></tr>';
+  // With approach moves first, the start's verdict is the cage's where they end.
+  let A = 0;
+  while (A < N && F[A + 1].approach) A++;
+  const startLabel = A > 0 ? "start (its cage: at the end of move " + A + ")" : "start";
   for (let k = 0; k <= N; k++) {
     const q = F[k], v = q.verdict || "";
     h += '<tr data-k="' + k + '"><td>' + k + '</td><td>' + (k === 0 ? "" : q.moving) + '</td><td>' +
-         (k === 0 ? "start" : q.label.replace(/&/g, "&amp;").replace(/</g, "&lt;") + (q.approach ? " (approach)" : "")) +
+         (k === 0 ? startLabel : q.label.replace(/&/g, "&amp;").replace(/</g, "&lt;") + (q.approach ? " (approach)" : "")) +
          '</td><td style="color:' + (verdictColour[v] || "#666") + '">' + (k === 0 ? (DATA.start || "") : v) +
          (q.decided_by ? ' <span class="by">' + q.decided_by + '</span>' : "") + '</td><td>' +
          (q.min_margin === null || q.min_margin === undefined ? "" : Number(q.min_margin).toPrecision(3)) + '</td></tr>';
