@@ -56,9 +56,12 @@ struct Witness {
   /// Complete criterion, kind "squeeze" (proven): at s no orientation the object's component can
   /// be in has a hole (the moving disc would have to pass through the object); `amount` is how
   /// deep the jam is there at least, in floating point.
-  /// Complete criterion, kinds "unproven", "not-caged" and "squeeze": what could (not) be shown,
-  /// in words ("unproven" where the proof stopped: s, the moving disc there, theta the followed
-  /// hole's).
+  /// Complete criterion, kinds "escape", "unproven" and "squeeze": what could (not) be shown, in
+  /// words ("unproven" where the proof stopped: s, the moving disc there, theta the followed
+  /// hole's). A start left uncaged by approach steps is an "escape" at s = 0 when proven, else
+  /// "unproven" ("not-caged", floating point's word, was reported until 2026-12-21). Approach
+  /// steps: "collision" (proven), "undecided-collision" (a contact intervals cannot tell from an
+  /// overlap; the step is undecided).
   std::string note;
 };
 
