@@ -538,15 +538,17 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
   const bool start_ok = slab.has_value();
   if (!start_ok) {
     const k::CompleteCage& c = at_start;
-    // As for the paper's criterion: a plan that starts uncaged needs approach steps (a check of
-    // the input, in floating point).
-    if (!c.caged() && first == 0)
-      throw io::InputError("steps", "the plan does not start caged (complete criterion: " + c.message +
-                                        ") and has no approach steps");
     // Refuted only where an escape is proven; the kernel's word that the start is not caged was
     // taken for a refutation, and at 1e6 or 1e-3 its tolerance can be wrong either way.
     const std::optional<Witness> escape =
-        c.caged() ? std::optional<Witness>() : refute_start(pr, q, pose, theta0, start_scene.object_pose, options.escape_paths);
+        c.caged() ? std::optional<Witness>()
+                  : refute_start(pr, q, pose, theta0, start_scene.object_pose, options.escape_paths && first > 0);
+    // As for the paper's criterion: a plan that starts uncaged needs approach steps. Invalid input
+    // only where that is proven (the kernel's word alone made it an input error); unproven, the
+    // start is undecided below.
+    if (escape && first == 0)
+      throw io::InputError("steps", "the plan does not start caged (complete criterion, proven: " + escape->note +
+                                        ") and has no approach steps");
     rep.start = escape ? Verdict::Refuted : Verdict::Undecided;
     Witness w = escape ? *escape
                 : c.caged() ? unproven("the start could not be proven caged", 0)

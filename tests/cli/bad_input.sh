@@ -44,6 +44,7 @@ check "unknown format" certify "$cases/plan-unknown-format.json"
 check "steps[0].disc: disc 3 does not exist" certify "$cases/plan-missing-disc.json"
 check "steps[1].approach" certify "$cases/plan-late-approach.json"
 check "does not start caged" certify "$cases/plan-not-caged.json"
+check "does not start caged (complete criterion, proven: at the start discs 0 and 1 are proven apart" certify "$cases/plan-not-caged.json" --criterion complete
 check "is a directory" certify "$cases"
 check "exists; pass --force" plan "$cases/../../../data/paper-triangle.json" --goal 0,0,1 -o "$cases/plan-certified.json"
 check "--goal" plan "$cases/../../../data/paper-triangle.json" --goal 0,0 -o /tmp/never-written.json
