@@ -141,23 +141,36 @@ JamWalk walk_field(Field& field, double from, double sigma, double length, doubl
     return w;
   };
   // The first crossing in a bracket [a, b] with g(a) - level > eta >= g(b) - level: regula falsi
-  // (Illinois) on g - level.
+  // (Illinois) on g - level until a point within eta of the level, then bisection. A point c
+  // within eta of the level is the answer only where no earlier point of the bracket can be at
+  // the level: from a, g stays above level + eta for (g(a) - level - eta) / L, and c is at most
+  // 2 eta / L past that. Taking the first point within eta as the answer was wrong where the
+  // bracket holds a hole's peak: near a closing move's end (jam margins of 1e-10 over 4e-4 rad)
+  // a crawl's bracket reached past the peak, the point returned lay on the far side of the hole,
+  // and the hole's interval was reported 7.4e-5..2.5e-4 rad, off the hole at -4.4e-5..4.4e-5
+  // (the plan check then saw the next move squeeze a hole that was not there: issue 14).
   auto bracketed = [&](double a, double fa, double b, double fb, OffsetFit fit_b) {
     int side = 0;
+    double ga = fa;          // g(a) itself (the Illinois rule scales fa)
+    bool candidate = false;  // b is within eta of the level: bisect from here
     for (int it = 0; it < 200 && b - a > 1e-15 * (1 + std::abs(from) + b); ++it) {
-      const double c = std::clamp((a * (fb - level) - b * (fa - level)) / (fb - fa), a, b);
+      const double c = candidate ? 0.5 * (a + b) : std::clamp((a * (fb - level) - b * (fa - level)) / (fb - fa), a, b);
       OffsetFit fc;
       const double gc = g(c, &fc);
       if (gc - level <= eta) {
         b = c, fb = gc, fit_b = fc;
-        if (gc - level >= -eta) break;
+        if (gc - level >= -eta) {
+          if ((c - a) * lj <= ga - level + eta) break;
+          candidate = true;
+        }
         if (side == -1) fa = level + 0.5 * (fa - level);
         side = -1;
       } else {
-        a = c, fa = gc;
+        a = c, fa = ga = gc;
         if (side == 1) fb = level + 0.5 * (fb - level);
         side = 1;
       }
+      if (candidate && (b - a) * lj <= ga - level + eta) break;
     }
     return found(b, fb, fit_b);
   };

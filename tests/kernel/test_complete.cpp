@@ -593,3 +593,59 @@ TEST_CASE("regression: the complete MaxICS crawled up to its events (550 steps f
   }
   CHECK(merges >= 4);  // the events that crawled most
 }
+
+TEST_CASE("regression: a crawl's bracket past a hole's peak put a closing move's hole on the peak's far side",
+          "[complete][regression]") {
+  // A user scene (scripts/user_scenes.py --seed 9064, random-4: a 7-gon, r = 0.05, discs at home
+  // positions, at 1e6 and scale 1e-3; the planner's frame, where it was found): the capture's
+  // closing move of disc 2 ends 1e-9 diameters short of immobilization, the jam margins there are
+  // 1e-10 over 4e-4 rad. The hole scan's climbing walk crawled, its doubling probes reached past
+  // the hole's peak, and the regula falsi in the bracket stopped at the first point within the
+  // tolerance of the level: on the far side of the peak. The walk recorded the reachable set
+  // [7.4e-5, 2.5e-4], off the hole (jam margin > 0 on about [-4.4e-5, 4.4e-5]); the plan check
+  // then saw the next move (disc 0 released) squeeze it at once, and `ics plan --criterion
+  // complete` wrote the paper's plan (58 moves) instead of the complete one (43).
+  kernel::Scene s;
+  s.polygon = {{-0.29525589304434635, 0.091742835916296644}, {-0.20824461299871083, -0.30765825278656017},
+               {-0.063439811122977197, -0.31854658561673904}, {0.29822560009014748, -0.17011480923073358},
+               {0.37791085196948154, 0.008538605710738419},   {0.38356177940950886, 0.036108518229909604},
+               {-0.1542672813629464, 0.39056627190687482}};
+  s.disc_radius = 0.025000000000000001;
+  s.object_pose = {0, 0, 0};
+  const Vec2 from2(0.21573483679885863, 0.24139975473589428), to2(0.15623854739414031, 0.15112430408473443);
+  s.discs = {Vec2(-0.30782305475919247, -0.14970657885272082), Vec2(0.097136735823759993, -0.31259637577414245), from2};
+  s.contact_edges = {0, 2, 5};
+  const double d = kernel::diameter(s.polygon), length = (to2 - from2).norm();
+  kernel::ReachableSet start;
+  start.intervals = {{-0.51590758134136316, 0.51590758134136372}};  // the hole before the move
+  kernel::CompleteMotionOptions m;  // as the plan check asks (planner/src/complete_moves.cpp)
+  m.max_travel = m.record_at = length / d;
+  m.travel_tolerance = 1e-6 * m.max_travel;
+  const kernel::CompleteMaxIcs close = kernel::max_ics_complete(s, 2, (to2 - from2) / length, start, m);
+  REQUIRE(close.status == kernel::MaxIcsStatus::Ok);
+  REQUIRE(close.event.kind == kernel::CompleteMotionEvent::Kind::Limit);
+  // The oracle: the jam margin at the move's end sampled every 1e-6 rad (no walk): every
+  // orientation with a hole must be in the recorded set.
+  kernel::Scene end = s;
+  end.discs[2] = to2;
+  const kernel::CompleteSlices sl(end);
+  int holes = 0, missed = 0;
+  for (int i = -600; i <= 600; ++i) {
+    const double theta = 1e-6 * i;
+    if (!(sl.jam_margin(theta) > 0)) continue;
+    ++holes;
+    missed += !close.reach.contains(theta);
+  }
+  CHECK(holes > 50);  // the hole is there (about 88 samples)
+  CHECK(missed == 0);
+  // The next move, disc 0 released, keeps the object caged (it widens the hole).
+  end.object_pose = {0, 0, 0};
+  const Vec2 release(-0.376056584669611, 0.16354862929464559);
+  kernel::CompleteMotionOptions mr;
+  mr.max_travel = mr.record_at = (release - end.discs[0]).norm() / d;
+  mr.travel_tolerance = 1e-6 * mr.max_travel;
+  const kernel::CompleteMaxIcs next =
+      kernel::max_ics_complete(end, 0, (release - end.discs[0]).normalized(), close.reach, mr);
+  REQUIRE(next.status == kernel::MaxIcsStatus::Ok);
+  CHECK(next.event.kind == kernel::CompleteMotionEvent::Kind::Limit);
+}
