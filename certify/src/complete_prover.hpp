@@ -252,7 +252,15 @@ class Prover {
         }
         prev = v, prev_at = th;
       }
-      return false;  // no band with a minimum within half a radian: the deepest-jam proposal's case
+      // No minimum within half a radian: the samples fell all the way, the last is the deepest
+      // (a 7-gon's band below its hole had its minimum 0.54 rad away, while the slabs of the
+      // other proposals reached past a pair about to part above the hole: the step was
+      // `undecided` at 0.954, its complete plan replaced by the paper's).
+      if (prev < 0) {
+        at = prev_at;
+        return true;
+      }
+      return false;
     };
     Slab s;
     s.mid = 0.5 * (c.lo + c.hi);

@@ -17,6 +17,7 @@
 #include "ics/kernel/max_ics.hpp"
 #include "ics/planner/complete_moves.hpp"
 #include "ics/planner/manipulation.hpp"
+#include "ics/planner/plan_check.hpp"
 #include "flood_cage.hpp"
 #include "gmp_text.hpp"
 #include "int128_text.hpp"
@@ -1276,4 +1277,30 @@ TEST_CASE("regression: a closing move's boxes crept to its squeeze and spent the
   CHECK(rep.note.find("step 29: from s = 0.9996") != std::string::npos);
   CHECK(rep.note.find("the triangle of the discs' contacts with edges 1, 3, 6") != std::string::npos);
   CHECK(rep.steps[29].cells < 100000);  // boxes, counted (deterministic): 400107 before
+}
+
+TEST_CASE("regression: a slab reached past a pair about to part because the band below the hole had its minimum "
+          "0.54 rad away",
+          "[certify][complete][regression]") {
+  // `ics plan --criterion complete` of a random 7-gon (r = 50, at 1e3, scale 1e3:
+  // scripts/user_scenes.py --seed 9064, random-10), 24 moves, planned by the kernel's walk. In
+  // step 1 pair (0, 2) parts at theta = 0.776 at s = 0.9543, inside the jam band above the
+  // object's hole (0.23..0.65; the cage holds: the band is jammed to 0.77). Both slab proposals
+  // that reach the band had their upper end past the parting pair (1.065, 1.168); the one with its
+  // ends in the bands next to the hole looked for the lower band's minimum within 0.5 rad of the
+  // hole and found none (it is 0.54 rad away), so it proposed nothing: `undecided` at s = 0.954,
+  // and `ics plan` wrote the paper's plan (28 moves) instead. Now its end is the band's deepest
+  // sample when the samples fall all the way.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/heptagon-complete-plan-band-minimum-far-below-hole.json");
+  REQUIRE(plan.steps.size() == 24);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Certified);
+  REQUIRE(rep.steps.size() == 24);
+  CHECK(rep.steps[1].verdict == Verdict::Certified);
+  // The kernel's floating-point walk (no code shared with the box certificates) finds every step
+  // caged too.
+  const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
+  CHECK(fp.start_caged);
+  CHECK(fp.first_failure() == -1);
 }
