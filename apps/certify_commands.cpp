@@ -118,6 +118,7 @@ int run_certify(const std::string& path, bool as_json, bool fp, bool strict_pose
                           ? "certificates on boxes of (theta, s): interval filter (CGAL::Interval_nt), then MPFI at 128 and 512 bits"
                       : rep.exact_only ? "exact (CORE::Expr, CGAL exact kernel, MPFI)"
                                        : "interval filter (CGAL::Interval_nt), then exact (CORE::Expr, CGAL exact kernel, MPFI)";
+    if (rep.criterion == k::Criterion::Complete && !rep.by_paper_certifier) j["boxes"] = rep.boxes;
     j["filter"] = {{"exact_only", rep.exact_only},
                    {"filtered_steps", rep.filtered_steps},
                    {"exact_steps", rep.exact_steps},

@@ -209,7 +209,7 @@ int run_exact_complete_maxics(const std::string& path, int disc, const std::stri
   const bool squeeze = r.event == "squeeze";
   const bool width = std::isfinite(r.width);
   char wbuf[120] = "";
-  if (width) std::snprintf(wbuf, sizeof wbuf, ", their distance reaching the object's width plus 2r (%.17g)", r.width);
+  if (width) std::snprintf(wbuf, sizeof wbuf, ", their distance reaching the object's width plus 2r (%.15g)", r.width);
   const bool located = squeeze && r.squeeze_edges.size() == 3;
   std::string edges_text;
   if (located)

@@ -313,7 +313,17 @@ class Prover {
     const double a = slab.whole ? w - M_PI : slab.a, b = slab.whole ? w + M_PI : slab.b;
     if (grid_max(sl, a, b, best, at)) half = (b - a) / 256;
     const double refined = sl.deepest_hole(at - half, at + half, 80);
-    return sl.jam_margin(refined) > best ? refined : at;
+    double out = sl.jam_margin(refined) > best ? refined : at;
+    // Also within 1e-3 of w: where the hole has just moved off w, the kernel's hole at w is the
+    // one point w (a jam margin within its tolerance of zero is a jam), the search above spans
+    // 1e-9, and the grid over the slab steps over the hole. A release from a grasp 1e-9 diameters
+    // short of immobilization crept towards the s where the hole left w (400 000 boxes, 43 s,
+    // before the other slab policy took the step).
+    if (half < 1e-3) {
+      const double near = sl.deepest_hole(w - 1e-3, w + 1e-3, 80);
+      if (sl.jam_margin(near) > std::max(best, sl.jam_margin(out))) out = near;
+    }
+    return out;
   }
 
   /// A common point of the C-obstacles at theta (world position of the vertex mean).

@@ -727,6 +727,7 @@ void walk_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::arra
     rep.steps.push_back(sr);
     if (options.progress) options.progress(i + 1, plan.steps.size());
   }
+  rep.boxes += pr.boxes;
 }
 
 /// Steps certified before the first failure (all of them when none failed).
@@ -747,10 +748,12 @@ void certify_caged_steps(const io::PlanSpec& plan, const exact::Frame& f, std::a
   // the ends nearer the hole, kept if it gets further.
   Report again = before;
   walk_caged_steps(plan, f, q, first, again, options, true);
+  const long boxes = rep.boxes + (again.boxes - before.boxes);
   if (proven_steps(again) > proven_steps(rep) ||
       (!caged(again.verdict) && proven_steps(again) == proven_steps(rep) &&
        again.steps[*again.first_failure].verdict == Verdict::Refuted))
     rep = again;
+  rep.boxes = boxes;
 }
 
 ExactMaxIcs complete_max_ics(const io::SceneSpec& scene, int disc, const io::Number& dx, const io::Number& dy,

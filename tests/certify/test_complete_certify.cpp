@@ -1137,7 +1137,10 @@ TEST_CASE("regression: a complete plan whose first moves slide a disc from an im
   CHECK(rep.verdict == Verdict::Certified);
   CHECK(rep.note.find("steps 0 to 5 decided by the paper's criterion") != std::string::npos);
   // The parts, each on its own: the paper's criterion certifies steps 0 to 5 and fails at 6; the
-  // boxes alone (the old path) do not get past step 0.
+  // boxes alone (the old path) did not get past step 0 until 2026-12-21: the hole 1e-9 diameters
+  // across moves off the witness orientation at once, and the search for a new witness spanned the
+  // kernel's hole at the old one (a point: jammed within the kernel's tolerance) and a grid over
+  // the slab. Searched within 1e-3 of the old witness too, they certify the plan.
   certify::CertifyOptions ics;
   ics.criterion = kernel::Criterion::Ics;
   const certify::Report by_ics = certify::certify_plan(plan, ics);
@@ -1145,8 +1148,10 @@ TEST_CASE("regression: a complete plan whose first moves slide a disc from an im
   CHECK(*by_ics.first_failure == 6);
   certify::CertifyOptions boxes;
   boxes.ics_first = false;
-  boxes.box_budget = 20000;  // step 0 is out of their reach at any budget (400000 took a minute)
-  CHECK(!certify::caged(certify::certify_plan(plan, boxes).verdict));
+  boxes.box_budget = 20000;  // 400000 took a minute at step 0, undecided
+  const certify::Report by_boxes = certify::certify_plan(plan, boxes);
+  CHECK(by_boxes.verdict == Verdict::Certified);
+  CHECK(by_boxes.boxes < 20000);
   // The independent oracle: at the end of every step whose recorded pose is clear of the discs, a
   // flood fill of (x, y, theta) cells finds the object caged (never an escape).
   int flooded = 0;
@@ -1244,7 +1249,7 @@ TEST_CASE("complete certifier: the paper's steps then the boxes never certify a 
                        io::Number{io::format_double(away.y()), away.y()}};
     bad.steps[7].object_pose.reset();
     certify::CertifyOptions opt;
-    opt.box_budget = 20000;  // the boxes on the whole plan cannot pass step 0 (above): quickly undecided
+    opt.box_budget = 20000;  // the boxes on the whole plan, from its start
     const certify::Report rep = certify::certify_plan(bad, opt);
     CHECK(!certify::caged(rep.verdict));
     CHECK(rep.note.find("decided by the paper's criterion") == std::string::npos);
@@ -1258,7 +1263,10 @@ TEST_CASE("complete certifier: the paper's steps then the boxes never certify a 
     opt.box_budget = 20000;
     const certify::Report rep = certify::certify_plan(moved, opt);
     CHECK(rep.note.find("from the plan's pose after step 5") == std::string::npos);
-    CHECK(!certify::caged(rep.verdict));
+    // The boxes decide the whole plan from its start instead (the recorded pose is a claim about
+    // where the object is, not part of the cage): certified, as by the boxes alone above.
+    CHECK(rep.verdict == Verdict::Certified);
+    CHECK(rep.note.find("decided by the paper's criterion") == std::string::npos);
   }
 }
 
@@ -1269,14 +1277,21 @@ TEST_CASE("regression: a closing move's boxes crept to its squeeze and spent the
   // squeeze in ever smaller pieces and spent all 400000 boxes (40 s) before the exact proof that
   // the object's hole is the triangle of three edge contacts took over at s = 0.99966. Now the
   // triangle is tried once a twentieth of the budget is spent: the same verdict, the same triangle.
+  // Since the witness is also searched near where it was (2026-12-21), the boxes alone reach the
+  // end of that move in 5155 boxes: the triangle's hand-over is checked with a budget of 40000
+  // (tried at 2000 boxes; from s = 0.99609375).
   const io::PlanSpec plan =
       io::load_plan(std::string(ICS_TEST_CASES) + "/nonagon-complete-plan-closing-creeps-to-squeeze.json");
   REQUIRE(plan.steps.size() == 33);
   const certify::Report rep = certify::certify_plan(plan);
   CHECK(rep.verdict == Verdict::Certified);
-  CHECK(rep.note.find("step 29: from s = 0.9996") != std::string::npos);
-  CHECK(rep.note.find("the triangle of the discs' contacts with edges 1, 3, 6") != std::string::npos);
-  CHECK(rep.steps[29].cells < 100000);  // boxes, counted (deterministic): 400107 before
+  CHECK(rep.steps[29].cells < 10000);  // boxes, counted (deterministic): 400107, then 24833 before
+  certify::CertifyOptions small;
+  small.box_budget = 40000;
+  const certify::Report handed = certify::certify_plan(plan, small);
+  CHECK(handed.verdict == Verdict::Certified);
+  CHECK(handed.note.find("step 29: from s = 0.99") != std::string::npos);
+  CHECK(handed.note.find("the triangle of the discs' contacts with edges 1, 3, 6") != std::string::npos);
 }
 
 TEST_CASE("regression: a slab reached past a pair about to part because the band below the hole had its minimum "
@@ -1303,4 +1318,28 @@ TEST_CASE("regression: a slab reached past a pair about to part because the band
   const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
   CHECK(fp.start_caged);
   CHECK(fp.first_failure() == -1);
+}
+
+TEST_CASE("regression: a release from a grasp 1e-9 diameters short of immobilization crept to where the hole left "
+          "the witness",
+          "[certify][complete][regression]") {
+  // `ics plan --criterion complete` of a random 7-gon at 1e6 and scale 1e-3, r = 5e-5, discs at
+  // home positions (scripts/user_scenes.py --seed 9064, random-4): 43 moves. Step 4 closes onto
+  // the grasp, 1e-9 diameters short; step 5 releases disc 0. At s = 8.38e-5 of step 5 the hole (1e-4
+  // rad wide, jam margins 1e-10 of the diameter) moves off the witness orientation 0. The new
+  // witness was searched within the kernel's hole at 0 (jammed within its tolerance there: the
+  // point 0 itself, a search 1e-9 wide) and on a grid over the slab (steps 5.6e-3 wide): neither
+  // found the hole, the proof crept towards 8.38e-5 in halving pieces and spent its whole budget
+  // (400 000 boxes, 43 s) before the walk with the other slab policy proved the step. Now the
+  // witness is also searched within 1e-3 of where it was.
+  const io::PlanSpec plan =
+      io::load_plan(std::string(ICS_TEST_CASES) + "/heptagon-complete-plan-release-hole-leaves-witness.json");
+  REQUIRE(plan.steps.size() == 43);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Certified);
+  CHECK(rep.boxes < 40000);  // boxes of every walk, counted (deterministic): over 400 000 before
+  // (The floating-point check in the plan's world doubles cannot follow this plan: at 1e6 their
+  // rounding is 2.4e-6 of the diameter, and the closing moves stop 1e-9 short of a grasp; `ics
+  // certify --fp` lists 7 steps where it says refuted. The planner's own check, in its frame
+  // around the object, passed.)
 }

@@ -114,6 +114,10 @@ struct Report {
   /// Complete criterion: decided by the paper's exact certifier (an ICS region is inescapable),
   /// not by the box certificates.
   bool by_paper_certifier = false;
+  /// Complete criterion: boxes of (theta, s) tried by every walk over the caged steps, those of a
+  /// walk given up for the one with the slabs' other policy included (the steps' `cells` count
+  /// the kept walk's only): the cost of the proof.
+  long boxes = 0;
 };
 
 struct CertifyOptions {
