@@ -235,7 +235,7 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   files.write();
   if (out == "-") {
     // The plan is on standard output: the summary goes to standard error.
-    std::fprintf(stderr, "ics: planned %zu moves (lower bound %d), certified exactly in %.0f ms\n", r.plan.steps.size(),
+    std::fprintf(stderr, "ics: planned %zu moves (lower bound %lld), certified exactly in %.0f ms\n", r.plan.steps.size(),
                  r.lower_bound_moves, 1e3 * w.certify_seconds);
     return 0;
   }
@@ -245,7 +245,7 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
     std::printf("wrote %s: %zu moves (%d rotation cycles, %d translation cycles), planned in %.2f ms\n", out.c_str(),
                 r.plan.steps.size(), r.rotation_cycles, r.translation_cycles, 1e3 * seconds);
     if (r.lower_bound_moves > 0)
-      std::printf("moves: %zu against a lower bound of %d; object path %.6g against the straight %.6g\n",
+      std::printf("moves: %zu against a lower bound of %lld; object path %.6g against the straight %.6g\n",
                   r.plan.steps.size(), r.lower_bound_moves, r.path_length, r.straight_distance);
     if (r.captured)
       std::printf("capture: disc %d closes; succeeds from orientations [%.6g, %.6g] rad and positions within %.3g of "

@@ -160,7 +160,9 @@ void lower_bound(const TranslationSurvey& sv, double r_max, const Scene& st, con
   res.lower_bound_rotation = r_max;
   const double a = std::abs(k::wrap_angle(goal.theta - p.theta));
   const double cycles = (t_max > 0 ? std::ceil(d.norm() / t_max - 1e-9) : 0) + (r_max > 0 ? std::ceil(a / r_max - 1e-9) : 0);
-  res.lower_bound_moves = capture_moves + 3 * static_cast<int>(cycles);
+  // In doubles, then saturated: no plan that long is ever made, the figure only has to exceed the limit.
+  const double moves = capture_moves + 3 * cycles;
+  res.lower_bound_moves = moves < 9e18 ? static_cast<long long>(moves) : static_cast<long long>(9e18);
 }
 
 /// A translation split into at most two straight legs along surveyed directions: the fewest

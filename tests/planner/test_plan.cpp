@@ -132,3 +132,23 @@ TEST_CASE("regression: plan_scene with a goal Number built by hand as nan threw 
   goal[0] = ics::io::Number{"1/10", 0.1};
   CHECK(plan_scene(s, goal, Options{}).status == Status::Solved);
 }
+
+TEST_CASE("regression: the lower bound of a far goal's moves wrapped round an int", "[plan][regression]") {
+  // The goal a million diameters away (a user's polygon written at 5e5 with the pose 0, the goal
+  // given as the polygon's place): 4.35e9 moves were reported as 59 641 322 (3 * cycles in an
+  // int); under the complete criterion, with a larger translation per cycle, the figure came out
+  // negative, passed the --max-moves check, and the planner ran 40 s to its move limit. The
+  // oracle, independent of the survey: no cycle translates the object more than 2 diameters (the
+  // planner's cycles are searched up to that), and a cycle is three moves.
+  const k::Scene s = paper_demo_scene(0);
+  const double d = k::diameter(s.polygon);
+  for (const double far : {1e4, 1e6, 1e9}) {
+    const Pose goal{s.object_pose.x + far * d, s.object_pose.y, 0};
+    Options o;
+    const PlanResult r = plan_manipulation(s, goal, o);
+    INFO("goal " << far << " diameters away: " << r.message);
+    CHECK(r.status == Status::Infeasible);
+    CHECK(r.lower_bound_moves >= static_cast<long long>(3 * far / 2) - 3);
+    CHECK_THAT(r.message, Catch::Contains("the goal needs at least " + std::to_string(r.lower_bound_moves)));
+  }
+}

@@ -28,8 +28,10 @@ struct PlanResult {
   /// Direct method: a lower bound on the moves of any plan made of the cycles this planner uses
   /// (capture moves, plus three moves per cycle, each cycle rotating at most the largest rotation
   /// per cycle about the centroid or translating at most the largest translation per cycle over
-  /// 12 directions); 0 when not computed.
-  int lower_bound_moves = 0;
+  /// 12 directions); 0 when not computed. 64 bits: a goal 1e6 diameters away needs billions of
+  /// moves (an int wrapped round: 4.3e9 moves were reported as 59 641 322, and as a negative
+  /// number that passed the --max-moves check, after which the planner ran to its limit).
+  long long lower_bound_moves = 0;
   double lower_bound_translation = 0.0;  ///< the largest translation per cycle found (that bound)
   double lower_bound_rotation = 0.0;     ///< the largest rotation per cycle found (radians)
   /// The object's nominal path: the centroid's travel over the immobilized poses (scene units),
