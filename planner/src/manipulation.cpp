@@ -172,6 +172,12 @@ struct Leg {
   double length = 0;
   int cycles = 0;
 };
+/// Cycles of `step` to cover `length`, saturated (a leg past a billion cycles is never planned; the
+/// cast of a larger double to int is undefined).
+int cycles_over(double length, double step) {
+  const double n = std::ceil(length / step - 1e-9);
+  return n < 1e9 ? static_cast<int>(n) : 1000000000;
+}
 std::vector<Leg> translation_legs(const TranslationSurvey& sv, const Vec2& d, double max_path) {
   std::vector<Leg> best;
   int best_cycles = INT32_MAX;
@@ -188,7 +194,7 @@ std::vector<Leg> translation_legs(const TranslationSurvey& sv, const Vec2& d, do
   const Vec2 dn = d.normalized();
   for (int a = 0; a < 24; ++a)
     if (sv.step[a] > 0 && sv.dir[a].dot(dn) > 0 && std::abs(sv.dir[a].x() * dn.y() - sv.dir[a].y() * dn.x()) < 1e-9)
-      consider({{dn, d.norm(), static_cast<int>(std::ceil(d.norm() / sv.step[a] - 1e-9))}});
+      consider({{dn, d.norm(), cycles_over(d.norm(), sv.step[a])}});
   for (int a = 0; a < 24; ++a)
     for (int b = 0; b < 24; ++b) {
       if (a == b || !(sv.step[a] > 0) || !(sv.step[b] > 0)) continue;
@@ -197,8 +203,7 @@ std::vector<Leg> translation_legs(const TranslationSurvey& sv, const Vec2& d, do
       if (std::abs(det) < 1e-9) continue;
       const double ca = (d.x() * ub.y() - d.y() * ub.x()) / det, cb = (ua.x() * d.y() - ua.y() * d.x()) / det;
       if (!(ca > 1e-9 * d.norm()) || !(cb > 1e-9 * d.norm())) continue;
-      consider({{ua, ca, static_cast<int>(std::ceil(ca / sv.step[a] - 1e-9))},
-                {ub, cb, static_cast<int>(std::ceil(cb / sv.step[b] - 1e-9))}});
+      consider({{ua, ca, cycles_over(ca, sv.step[a])}, {ub, cb, cycles_over(cb, sv.step[b])}});
     }
   return best;
 }
@@ -364,8 +369,9 @@ bool plan_paper(const k::CageFrame& f, PlanResult& res, Scene& st, const std::ar
       return false;
     }
     res.max_translation_step = std::max(res.max_translation_step, c.step);
-    const int n = static_cast<int>(std::ceil(coef[i] / c.step));
-    if (3 * n + static_cast<int>(res.plan.steps.size()) > o.max_moves) return false;
+    const double cycles = std::ceil(coef[i] / c.step);  // in doubles: 3 n wrapped round an int
+    if (3 * cycles + static_cast<double>(res.plan.steps.size()) > o.max_moves) return false;
+    const int n = static_cast<int>(cycles);
     for (int j = 0; j < n; ++j) {
       append_translation_cycle(res.plan, st, c, coef[i] / n, o);
       res.immobilized_after.push_back(static_cast<int>(res.plan.steps.size()) - 1);
