@@ -215,7 +215,7 @@ function build() {
          (k === 0 ? startLabel : q.label.replace(/&/g, "&amp;").replace(/</g, "&lt;") + (q.approach ? " (approach)" : "")) +
          '</td><td style="color:' + (verdictColour[v] || "#666") + '">' + (k === 0 ? (DATA.start || "") : v) +
          (q.decided_by ? ' <span class="by">' + q.decided_by + '</span>' : "") + '</td><td>' +
-         (q.min_margin === null || q.min_margin === undefined ? "" : Number(q.min_margin).toPrecision(3)) + '</td></tr>';
+         (q.min_margin === null || q.min_margin === undefined ? "" : q.min_margin === 0 ? "0" : Number(q.min_margin).toPrecision(3)) + '</td></tr>';
   }
   const tb = document.getElementById("steps"); tb.innerHTML = h;
   tb.addEventListener("click", e => { const r = e.target.closest("tr[data-k]"); if (r) go(Number(r.dataset.k)); });
