@@ -2,6 +2,7 @@
 #include "ics/planner/manipulation.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <climits>
 #include <cmath>
 #include <cstdio>
@@ -470,7 +471,9 @@ PlanResult plan_manipulation(const Scene& scene, const Pose& goal, const Options
     if (res.lower_bound_moves > o.max_moves) {
       res.status = Status::Infeasible;
       res.message = "the goal needs at least " + std::to_string(res.lower_bound_moves) + " moves (limit " +
-                    std::to_string(o.max_moves) + "; raise --max-moves)";
+                    std::to_string(o.max_moves) +
+                    (res.lower_bound_moves > std::numeric_limits<int>::max() ? "; more than any --max-moves allows)"
+                                                                             : "; raise --max-moves)");
       return res;
     }
   }

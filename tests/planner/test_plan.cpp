@@ -150,6 +150,7 @@ TEST_CASE("regression: the lower bound of a far goal's moves wrapped round an in
     CHECK(r.status == Status::Infeasible);
     CHECK(r.lower_bound_moves >= static_cast<long long>(3 * far / 2) - 3);
     CHECK_THAT(r.message, Catch::Contains("the goal needs at least " + std::to_string(r.lower_bound_moves)));
+    if (far >= 1e9) CHECK_THAT(r.message, Catch::Contains("more than any --max-moves allows"));
     // The paper's method counted its translation cycles in an int too (3 n wrapped round).
     o.method = Method::Paper;
     const PlanResult p = plan_manipulation(s, goal, o);
