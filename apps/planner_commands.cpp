@@ -194,8 +194,6 @@ int run_plan(const std::string& path, const std::string& goal_text, const std::s
   o.slack = slack;
   o.progress = terminal_progress();
   pipeline::CertifiedPlan c = run_pipeline(spec, {g[0], g[1], g[2]}, o, check, true);
-  if (c.result.status == pl::Status::Infeasible)
-    c.result.message += pl::far_frame_hint(io::to_kernel(spec), k::Pose{g[0].value, g[1].value, g[2].value});
   // Under the complete criterion, a plan not planned or not certified is replaced by the paper's
   // criterion's (said on standard error and in the JSON); nothing uncertified is written.
   if (c.fallback_from)

@@ -7,6 +7,7 @@
 #include "ics/io/error.hpp"
 #include "ics/io/json.hpp"
 #include "ics/io/plan_io.hpp"
+#include "ics/io/scene_io.hpp"
 
 namespace ics::pipeline {
 namespace pl = ics::planner;
@@ -90,13 +91,20 @@ CertifiedPlan plan_certified(const io::SceneSpec& scene, const std::array<io::Nu
   // cage's shape): the paper's criterion's plan, which certifies exactly and cages the object
   // under the complete criterion too.
   std::optional<std::string> reason = fallback_reason(out.result, out.written, options, pipeline);
-  if (!reason) return out;
+  // An infeasible goal given where the object's frame is far from its polygon: the hint that says
+  // so (here, not in the CLI, so that every caller gets it: `ics.plan` did not).
+  auto with_hint = [&](CertifiedPlan& c) -> CertifiedPlan& {
+    if (c.result.status == pl::Status::Infeasible)
+      c.result.message += pl::far_frame_hint(io::to_kernel(scene), kernel::Pose{goal[0].value, goal[1].value, goal[2].value});
+    return c;
+  };
+  if (!reason) return with_hint(out);
   pl::Options by_ics = options;
   by_ics.criterion = kernel::Criterion::Ics;
   pl::PlanResult ri = timed_plan(scene, goal, by_ics, out.plan_seconds);
-  if (ri.status != pl::Status::Solved) return out;
+  if (ri.status != pl::Status::Solved) return with_hint(out);
   WrittenPlan wi = certify_written(pl::to_plan_spec(ri, scene), pipeline.certify, pipeline.certify_progress);
-  if (pipeline.certify && !wi.certified()) return out;
+  if (pipeline.certify && !wi.certified()) return with_hint(out);
   Fallback f;
   f.moves = out.result.status == pl::Status::Solved ? out.result.plan.steps.size() : 0;
   f.reason = std::move(*reason);

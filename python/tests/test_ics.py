@@ -223,6 +223,28 @@ def test_input_errors_name_the_field():
     assert issubclass(ics.InputError, ValueError)
 
 
+def test_a_goal_far_from_the_polygon_names_the_frame_as_the_tool_does():
+    # A polygon written 5e5 from its frame's origin (pose 0), the goal given as the polygon's place:
+    # the goal needs billions of moves (the count was an int that wrapped round), and the message says
+    # why, as `ics plan` does (the hint was the CLI's only).
+    scene = {"polygon": [["500000", "500000"], ["500000.002", "499999.9995"], ["500000.0035", "500000.001"],
+                         ["500000.0025", "500000.0028"], ["500000.0005", "500000.003"], ["499999.9993", "500000.0015"]],
+             "disc_radius": "0.0002", "object_pose": [0, 0, 0],
+             "grasp": {"edges": [0, 2, 4], "at": ["0.534104", "0.517722", "0.5"]}}
+    with pytest.raises(ics.InputError) as e:
+        ics.plan(ics.Scene.load(scene), (500000.004, 500000.002, 1.2))
+    import re
+    needed = int(re.search(r"the goal needs at least (\d+) moves", str(e.value)).group(1))
+    # A cycle (three moves) translates the object at most 2 diameters: an independent bound.
+    pts = [(float(x), float(y)) for x, y in scene["polygon"]]
+    diam = max(math.dist(a, b) for a in pts for b in pts)
+    cx, cy = sum(p[0] for p in pts) / len(pts), sum(p[1] for p in pts) / len(pts)
+    c, s_ = math.cos(1.2), math.sin(1.2)
+    moved = math.dist((cx, cy), (500000.004 + c * cx - s_ * cy, 500000.002 + s_ * cx + c * cy))
+    assert needed >= 1.5 * moved / diam  # 2.5e8: the int that wrapped round said 59 641 322
+    assert "the goal is the pose of the object's frame" in str(e.value)
+
+
 def test_certify_files_in_input_order_and_threads_release_the_gil():
     files = [os.path.join(CASES, f) for f in ("plan-certified.json", "plan-refuted.json", "plan-critical.json")] * 3
     one = ics.certify_files(files, threads=1)
