@@ -52,11 +52,16 @@ function place(p) {  // the polygon at pose p
   const c = Math.cos(p[2]), s = Math.sin(p[2]);
   return poly.map(v => [c * v[0] - s * v[1] + p[0], s * v[0] + c * v[1] + p[1]]);
 }
-// The area centroid (object frame): the viewer follows it rather than the frame's origin.
-const cen = (() => { let a = 0, x = 0, y = 0;
-  for (let k = 0; k < poly.length; k++) { const p = poly[k], q = poly[(k + 1) % poly.length], w = p[0] * q[1] - q[0] * p[1];
+// The area centroid (object frame): the viewer follows it rather than the frame's origin. Taken
+// about the first vertex: about the frame's origin, a polygon written 5e5 from it lost its area to
+// cancellation (products of 2.5e11 for an area of 1e-5), the centroid fell off the picture, and its
+// path and the discs' labels with it.
+const cen = (() => { let a = 0, x = 0, y = 0; const o = poly[0];
+  for (let k = 0; k < poly.length; k++) {
+    const p = [poly[k][0] - o[0], poly[k][1] - o[1]], q0 = poly[(k + 1) % poly.length], q = [q0[0] - o[0], q0[1] - o[1]];
+    const w = p[0] * q[1] - q[0] * p[1];
     a += w; x += (p[0] + q[0]) * w; y += (p[1] + q[1]) * w; }
-  return [x / (3 * a), y / (3 * a)]; })();
+  return [o[0] + x / (3 * a), o[1] + y / (3 * a)]; })();
 function centroid(p) { const c = Math.cos(p[2]), s = Math.sin(p[2]); return [c * cen[0] - s * cen[1] + p[0], s * cen[0] + c * cen[1] + p[1]]; }
 // The view box: every pose's polygon and every disc, with a margin; y up.
 let bx0 = Infinity, bx1 = -Infinity, by0 = Infinity, by1 = -Infinity;
@@ -137,7 +142,12 @@ function draw() {
   for (let k = 0; k < 3; k++) {
     const d = st.discs[k];
     g += '<circle cx="' + X(d[0]) + '" cy="' + Y(d[1]) + '" r="' + discPx + '" style="fill:' + col[k] + ';fill-opacity:0.45;stroke:' + col[k] + '"/>';
-    g += '<text x="' + (X(d[0]) + discPx + 2) + '" y="' + (Y(d[1]) - discPx - 2) + '" style="font-size:12px;fill:' + col[k] + '">' + k + '</text>';
+    // The label on the disc's far side from the object's centroid (at its upper right it sat on
+    // the object when the discs are large), kept inside the picture.
+    const dx = X(d[0]) - X(cp[0]), dy = Y(d[1]) - Y(cp[1]), dl = Math.hypot(dx, dy) || 1;
+    const lx = Math.min(W - 8, Math.max(8, X(d[0]) + dx / dl * (discPx + 9)));
+    const ly = Math.min(H - 4, Math.max(12, Y(d[1]) + dy / dl * (discPx + 9) + 4));
+    g += '<text x="' + lx + '" y="' + ly + '" text-anchor="middle" style="font-size:12px;fill:' + col[k] + '">' + k + '</text>';
   }
   // Scale bar.
   const len = niceLength((bx1 - bx0) / 5);
@@ -156,6 +166,7 @@ function draw() {
   const s = document.getElementById("state");
   s.dataset.step = String(i); s.dataset.steps = String(N);
   s.dataset.pose = st.pose.map(v => String(v)).join(",");
+  s.dataset.centroid = centroid(st.pose).map(v => String(v)).join(",");  // the "+" drawn (tests read it)
   s.dataset.verdict = DATA.verdict || "not certified";
   s.dataset.errors = String(errors.length);
   const sc = document.getElementById("scrub"); if (Number(sc.value) !== i) sc.value = String(i);
