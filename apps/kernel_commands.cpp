@@ -327,10 +327,16 @@ int run_complete_maxics(const std::string& path, int disc, const std::string& di
 
 int run_curves(const std::string& path, int disc, const std::string& dir_text, const std::string& out, double tol,
                bool force) {
-  const k::Scene s = load_kernel_scene(path, tol);
+  k::Scene local;
+  double scale = 1;
+  const k::Scene s = load_kernel_scene(path, tol, &local, &scale);
   const auto d = parse_tuple(dir_text, 2, "--dir");
   const k::Vec2 dir(d[0], d[1]);
-  const k::MaxIcsResult r = checked_max_ics(s, disc, dir, tol);
+  // MaxICS in the object's frame, as `ics maxics` has it: in the scene's doubles a grasp 5e5 from
+  // the origin overlapped its discs by their rounding and was refused. Drawn in the scene's units.
+  k::MaxIcsResult r = checked_max_ics(local, disc, dir, tol);
+  r.max_ics *= scale;
+  r.event.delta *= scale;
   write_output(out, curves_picture(s, disc, dir, r).str(), force, {path});
   if (out != "-") std::printf("wrote %s (MaxICS = %.12g)\n", out.c_str(), r.max_ics);
   return 0;
@@ -351,9 +357,10 @@ int run_show(const std::string& path, const std::string& out, double tol, bool f
       if (auto e = k::validate_polygon(s.polygon)) throw io::InputError(e->field, e->message);
       picture = scene_picture(s, path + " (polygon only)", 0.0, false).str();
     } else {
-      const k::Scene s = io::to_kernel(spec);
-      if (auto e = k::validate_scene(s, tol)) throw io::InputError(e->field, e->message);
-      picture = scene_picture(s, path).str();
+      // Checked in the object's frame, as `ics maxics` checks it (in the scene's doubles a grasp
+      // 5e5 from the origin overlapped its discs by their rounding); drawn as written.
+      planner::checked_local_scene(spec, planner::PlanFrame::of_scene(spec), tol);
+      picture = scene_picture(io::to_kernel(spec), path).str();
     }
   }
   write_output(out, picture, force, {path});

@@ -5,6 +5,8 @@
 set -u
 ics="$1"; data="$2"
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+pre=0  # failures of the commands before the pictures are checked (echoed only, until 2026-12-21)
+bad() { echo "FAIL: $*"; pre=$((pre + 1)); }
 command -v rsvg-convert > /dev/null || { echo "FAIL: rsvg-convert is not installed (scripts/install-deps.sh test installs it)"; exit 1; }
 "$ics" demo --out "$tmp/demo" > /dev/null || { echo "FAIL: ics demo"; exit 1; }
 python3 - "$data/paper-triangle.json" "$tmp" <<'PY'
@@ -23,12 +25,23 @@ json.dump(scaled(1e-6, 0), open(sys.argv[2] + "/tiny.json", "w"))
 json.dump(scaled(1, 1e6), open(sys.argv[2] + "/far.json", "w"))
 PY
 for sc in tiny far; do
-  "$ics" curves "$tmp/$sc.json" --disc 0 --dir 0,-1 --svg "$tmp/curves-$sc.svg" > /dev/null || echo "FAIL: curves $sc"
-  "$ics" show "$tmp/$sc.json" --svg "$tmp/show-$sc.svg" > /dev/null || echo "FAIL: show $sc"
+  "$ics" curves "$tmp/$sc.json" --disc 0 --dir 0,-1 --svg "$tmp/curves-$sc.svg" > /dev/null || bad "curves $sc"
+  "$ics" show "$tmp/$sc.json" --svg "$tmp/show-$sc.svg" > /dev/null || bad "show $sc"
 done
-"$ics" bench --quick --out "$tmp/bench" > /dev/null || echo "FAIL: bench"
+# A grasp with r > 0 written 5e5 from the origin: `ics curves` and `ics show` refused it ("disc 0 overlaps the
+# object by 1.49e-11": its MaxICS was taken in the scene's doubles), which `ics maxics` accepts
+# (taken in the object's frame). The same MaxICS now.
+cat > "$tmp/far-grasp.json" <<'JSON'
+{"polygon": [["500000", "500000"], ["500000.002", "499999.9995"], ["500000.0035", "500000.001"], ["500000.0025", "500000.0028"], ["500000.0005", "500000.003"], ["499999.9993", "500000.0015"]],
+ "disc_radius": "0.0002", "object_pose": [0, 0, 0], "grasp": {"edges": [0, 2, 4], "at": ["0.534104", "0.517722", "0.5"]}}
+JSON
+c_max=$("$ics" curves "$tmp/far-grasp.json" --disc 0 --dir 0,-1 --svg "$tmp/curves-far-grasp.svg" | sed -E 's/.*MaxICS = ([^)]*)\).*/\1/')
+m_max=$("$ics" maxics "$tmp/far-grasp.json" --disc 0 --dir 0,-1 | sed -nE 's/^MaxICS = ([^ ]*).*/\1/p')
+[ -n "$c_max" ] && [ "$c_max" = "$m_max" ] || bad "curves of a far grasp: '$c_max' against maxics '$m_max'"
+"$ics" show "$tmp/far-grasp.json" --svg "$tmp/show-far-grasp.svg" > /dev/null || bad "show far grasp"  # refused as curves was
+"$ics" bench --quick --out "$tmp/bench" > /dev/null || bad "bench"
 # The complete criterion's pictures: an escape path, capture regions (one 1e6 away).
-"$ics" escape "$data/pentagon-past-complete-maxics.json" --svg "$tmp/escape.svg" > /dev/null || echo "FAIL: escape"
+"$ics" escape "$data/pentagon-past-complete-maxics.json" --svg "$tmp/escape.svg" > /dev/null || bad "escape"
 # Two discs level with each other (the unit triangle, disc 0 pulled away): their labels, both once
 # written to the right of the disc, overlapped.
 cat > "$tmp/level.json" <<'JSON'
@@ -36,10 +49,10 @@ cat > "$tmp/level.json" <<'JSON'
  "contact_edges": [0, 1, 2], "discs": [["1/2", "-1/2"], ["0.80196152422706632", "0.46301270189221932"],
  ["0.19803847577293368", "0.46301270189221932"]]}
 JSON
-"$ics" escape "$tmp/level.json" --svg "$tmp/escape-level.svg" > /dev/null || echo "FAIL: escape level"
-"$ics" show "$tmp/level.json" --svg "$tmp/show-level.svg" > /dev/null || echo "FAIL: show level"
-"$ics" capture-region "$data/pentagon-loose.json" --fixed 0,1 --svg "$tmp/capture.svg" --grid 40 > /dev/null || echo "FAIL: capture"
-"$ics" capture-region "$tmp/far.json" --fixed 0,1 --svg "$tmp/capture-far.svg" --grid 30 > /dev/null || echo "FAIL: capture far"
+"$ics" escape "$tmp/level.json" --svg "$tmp/escape-level.svg" > /dev/null || bad "escape level"
+"$ics" show "$tmp/level.json" --svg "$tmp/show-level.svg" > /dev/null || bad "show level"
+"$ics" capture-region "$data/pentagon-loose.json" --fixed 0,1 --svg "$tmp/capture.svg" --grid 40 > /dev/null || bad "capture"
+"$ics" capture-region "$tmp/far.json" --fixed 0,1 --svg "$tmp/capture-far.svg" --grid 30 > /dev/null || bad "capture far"
 fail=0; n=0
 for f in "$tmp"/demo/*.svg "$tmp"/*.svg "$tmp"/bench/*.svg; do
   n=$((n + 1))
@@ -71,5 +84,5 @@ sys.exit(1 if bad else 0)
 PY
   then fail=$((fail + 1)); fi
 done
-echo "figures: $((n - fail)) of $n passed"
-[ "$fail" -eq 0 ] && [ "$n" -ge 10 ]
+echo "figures: $((n - fail)) of $n passed, $pre command(s) failed"
+[ "$fail" -eq 0 ] && [ "$pre" -eq 0 ] && [ "$n" -ge 10 ]
