@@ -240,21 +240,32 @@ int run_exact_complete_maxics(const std::string& path, int disc, const std::stri
   return 0;
 }
 
-int run_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, double tol) {
+/// The MaxICS of a scene file, computed in the object's frame (a translation and a power-of-two
+/// scale: exact) and reported in the scene's units: for `ics maxics` and `ics curves` alike (in
+/// the scene's doubles a grasp 5e5 from the origin overlapped its discs by their rounding, and
+/// `ics curves`, which took it there, refused what `ics maxics` accepts). *world: the scene as
+/// written; *dir: the direction parsed (after the scene, whose errors come first).
+k::MaxIcsResult max_ics_of_file(const std::string& path, int disc, const std::string& dir_text, double tol,
+                                k::Scene* world, k::Vec2* dir) {
   k::Scene local;
   double scale = 1;
-  const k::Scene s = load_kernel_scene(path, tol, &local, &scale);
+  *world = load_kernel_scene(path, tol, &local, &scale);
   const auto d = parse_tuple(dir_text, 2, "--dir");
-  const k::Vec2 dir(d[0], d[1]);
-  // Computed in the object's frame (translation and a power-of-two scale: exact), reported in
-  // the scene's units.
-  k::MaxIcsResult r = checked_max_ics(local, disc, dir, tol);
-  // A start whose contact normals miss each other is a loose cage, not an immobilizing grasp (as
-  // `ics plan` requires): said, so that the figure is not read as the paper's MaxICS of a grasp.
-  const bool loose = r.start_gap > tol * k::diameter(local.polygon);
+  *dir = k::Vec2(d[0], d[1]);
+  k::MaxIcsResult r = checked_max_ics(local, disc, *dir, tol);
   r.max_ics *= scale;
   r.event.delta *= scale;
   r.start_gap *= scale;
+  return r;
+}
+
+int run_maxics(const std::string& path, int disc, const std::string& dir_text, bool as_json, double tol) {
+  k::Scene s;
+  k::Vec2 dir;
+  const k::MaxIcsResult r = max_ics_of_file(path, disc, dir_text, tol, &s, &dir);
+  // A start whose contact normals miss each other is a loose cage, not an immobilizing grasp (as
+  // `ics plan` requires): said, so that the figure is not read as the paper's MaxICS of a grasp.
+  const bool loose = r.start_gap > tol * k::diameter(s.polygon);
   if (as_json) {
     json j;
     j["max_ics"] = r.max_ics;
@@ -327,16 +338,9 @@ int run_complete_maxics(const std::string& path, int disc, const std::string& di
 
 int run_curves(const std::string& path, int disc, const std::string& dir_text, const std::string& out, double tol,
                bool force) {
-  k::Scene local;
-  double scale = 1;
-  const k::Scene s = load_kernel_scene(path, tol, &local, &scale);
-  const auto d = parse_tuple(dir_text, 2, "--dir");
-  const k::Vec2 dir(d[0], d[1]);
-  // MaxICS in the object's frame, as `ics maxics` has it: in the scene's doubles a grasp 5e5 from
-  // the origin overlapped its discs by their rounding and was refused. Drawn in the scene's units.
-  k::MaxIcsResult r = checked_max_ics(local, disc, dir, tol);
-  r.max_ics *= scale;
-  r.event.delta *= scale;
+  k::Scene s;
+  k::Vec2 dir;
+  const k::MaxIcsResult r = max_ics_of_file(path, disc, dir_text, tol, &s, &dir);
   write_output(out, curves_picture(s, disc, dir, r).str(), force, {path});
   if (out != "-") std::printf("wrote %s (MaxICS = %.12g)\n", out.c_str(), r.max_ics);
   return 0;

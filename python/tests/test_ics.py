@@ -227,10 +227,7 @@ def test_a_goal_far_from_the_polygon_names_the_frame_as_the_tool_does():
     # A polygon written 5e5 from its frame's origin (pose 0), the goal given as the polygon's place:
     # the goal needs billions of moves (the count was an int that wrapped round), and the message says
     # why, as `ics plan` does (the hint was the CLI's only).
-    scene = {"polygon": [["500000", "500000"], ["500000.002", "499999.9995"], ["500000.0035", "500000.001"],
-                         ["500000.0025", "500000.0028"], ["500000.0005", "500000.003"], ["499999.9993", "500000.0015"]],
-             "disc_radius": "0.0002", "object_pose": [0, 0, 0],
-             "grasp": {"edges": [0, 2, 4], "at": ["0.534104", "0.517722", "0.5"]}}
+    scene = json.load(open(os.path.join(CASES, "far-frame-grasp-hexagon.json")))
     with pytest.raises(ics.InputError) as e:
         ics.plan(ics.Scene.load(scene), (500000.004, 500000.002, 1.2))
     import re

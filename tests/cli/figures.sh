@@ -31,14 +31,11 @@ done
 # A grasp with r > 0 written 5e5 from the origin: `ics curves` and `ics show` refused it ("disc 0 overlaps the
 # object by 1.49e-11": its MaxICS was taken in the scene's doubles), which `ics maxics` accepts
 # (taken in the object's frame). The same MaxICS now.
-cat > "$tmp/far-grasp.json" <<'JSON'
-{"polygon": [["500000", "500000"], ["500000.002", "499999.9995"], ["500000.0035", "500000.001"], ["500000.0025", "500000.0028"], ["500000.0005", "500000.003"], ["499999.9993", "500000.0015"]],
- "disc_radius": "0.0002", "object_pose": [0, 0, 0], "grasp": {"edges": [0, 2, 4], "at": ["0.534104", "0.517722", "0.5"]}}
-JSON
-c_max=$("$ics" curves "$tmp/far-grasp.json" --disc 0 --dir 0,-1 --svg "$tmp/curves-far-grasp.svg" | sed -E 's/.*MaxICS = ([^)]*)\).*/\1/')
-m_max=$("$ics" maxics "$tmp/far-grasp.json" --disc 0 --dir 0,-1 | sed -nE 's/^MaxICS = ([^ ]*).*/\1/p')
+far_grasp="$data/../tests/cli/cases/far-frame-grasp-hexagon.json"
+c_max=$("$ics" curves "$far_grasp" --disc 0 --dir 0,-1 --svg "$tmp/curves-far-grasp.svg" | sed -E 's/.*MaxICS = ([^)]*)\).*/\1/')
+m_max=$("$ics" maxics "$far_grasp" --disc 0 --dir 0,-1 | sed -nE 's/^MaxICS = ([^ ]*).*/\1/p')
 [ -n "$c_max" ] && [ "$c_max" = "$m_max" ] || bad "curves of a far grasp: '$c_max' against maxics '$m_max'"
-"$ics" show "$tmp/far-grasp.json" --svg "$tmp/show-far-grasp.svg" > /dev/null || bad "show far grasp"  # refused as curves was
+"$ics" show "$far_grasp" --svg "$tmp/show-far-grasp.svg" > /dev/null || bad "show far grasp"  # refused as curves was
 "$ics" bench --quick --out "$tmp/bench" > /dev/null || bad "bench"
 # The complete criterion's pictures: an escape path, capture regions (one 1e6 away).
 "$ics" escape "$data/pentagon-past-complete-maxics.json" --svg "$tmp/escape.svg" > /dev/null || bad "escape"

@@ -69,14 +69,10 @@ ok '"$ics" view "$tmp/p.json" > /dev/null && [ -s "$tmp/p.html" ]'
 # A polygon written 5e5 from its frame's origin: the area centroid the page draws (and labels the
 # discs from) is the polygon's, computed here in exact rationals. About the origin the page's
 # sum lost the area to cancellation and put the centroid off the picture.
-cat > "$tmp/far.json" <<'EOF2'
-{"polygon": [["500000", "500000"], ["500000.002", "499999.9995"], ["500000.0035", "500000.001"], ["500000.0025", "500000.0028"], ["500000.0005", "500000.003"], ["499999.9993", "500000.0015"]],
- "disc_radius": "0.0002", "object_pose": [0, 0, 0], "grasp": {"edges": [0, 2, 4], "at": ["0.534104", "0.517722", "0.5"]}}
-EOF2
-"$ics" plan "$tmp/far.json" --goal 0.001,0.0005,0 -o "$tmp/far-plan.json" > /dev/null
+"$ics" plan "$data/../tests/cli/cases/far-frame-grasp-hexagon.json" --goal 0.001,0.0005,0 -o "$tmp/far-plan.json" > /dev/null
 ok '"$ics" view "$tmp/far-plan.json" -o "$tmp/far.html" > /dev/null'
 fc=$(sed -E 's/.*data-centroid="([^"]*)".*/\1/' <<< "$(state "$(dom "$tmp/far.html#step=0")")")
-ok 'python3 - "$tmp/far.json" "$fc" <<'"'"'PY'"'"'
+ok 'python3 - "$data/../tests/cli/cases/far-frame-grasp-hexagon.json" "$fc" <<'"'"'PY'"'"'
 import json, sys
 from fractions import Fraction as F
 P = [(F(x), F(y)) for x, y in json.load(open(sys.argv[1]))["polygon"]]
