@@ -93,18 +93,18 @@ CertifiedPlan plan_certified(const io::SceneSpec& scene, const std::array<io::Nu
   std::optional<std::string> reason = fallback_reason(out.result, out.written, options, pipeline);
   // An infeasible goal given where the object's frame is far from its polygon: the hint that says
   // so (here, not in the CLI, so that every caller gets it: `ics.plan` did not).
-  auto with_hint = [&](CertifiedPlan& c) -> CertifiedPlan& {
-    if (c.result.status == pl::Status::Infeasible)
-      c.result.message += pl::far_frame_hint(io::to_kernel(scene), kernel::Pose{goal[0].value, goal[1].value, goal[2].value});
-    return c;
+  auto hinted = [&]() -> CertifiedPlan {
+    if (out.result.status == pl::Status::Infeasible)
+      out.result.message += pl::far_frame_hint(io::to_kernel(scene), kernel::Pose{goal[0].value, goal[1].value, goal[2].value});
+    return std::move(out);
   };
-  if (!reason) return with_hint(out);
+  if (!reason) return hinted();
   pl::Options by_ics = options;
   by_ics.criterion = kernel::Criterion::Ics;
   pl::PlanResult ri = timed_plan(scene, goal, by_ics, out.plan_seconds);
-  if (ri.status != pl::Status::Solved) return with_hint(out);
+  if (ri.status != pl::Status::Solved) return hinted();
   WrittenPlan wi = certify_written(pl::to_plan_spec(ri, scene), pipeline.certify, pipeline.certify_progress);
-  if (pipeline.certify && !wi.certified()) return with_hint(out);
+  if (pipeline.certify && !wi.certified()) return hinted();
   Fallback f;
   f.moves = out.result.status == pl::Status::Solved ? out.result.plan.steps.size() : 0;
   f.reason = std::move(*reason);
