@@ -280,6 +280,9 @@ class Prover {
     return at;
   }
 
+  /// The kernel's jam margin at theta is positive: a hole there (floating point: a proposal).
+  bool in_hole(const k::Scene& sc, double theta) const { return k::CompleteSlices(sc).jam_margin(theta) > 0; }
+
   /// The largest (sign +1) or smallest (sign -1) jam margin on an n-grid of [a, b], its ends
   /// included when `ends`, where it beats `best` (then `best` and `at` are updated: true).
   static bool grid_extreme(const k::CompleteSlices& sl, double a, double b, int n, bool ends, int sign, double& best,

@@ -91,16 +91,22 @@ bool prove_step(Prover& pr, const Motion& m, Slab& slab, double& witness, double
       // A new slab where the proof stopped; the jam must hold between the old ends and the new.
       const k::Scene here = pr.scene_at(m, s);
       const double ref = pr.hole_reference(here, slab);
+      // The same three proposals around the proof's witness, when the hole is there and the
+      // reference is elsewhere: the grid's largest margin can be another hole's (a hexagon's slab
+      // 2.4 rad wide held a deeper hole 1.1 rad below the object's, which then opened; every slab
+      // proposed around it was out of the proof's reach: `undecided` at s = 0.3336 of the step).
+      const bool witness_too = std::abs(ref - witness) > 1e-9 && pr.in_hole(here, witness);
       // The slab around the hole, else one whose ends stay near the old ones, else one whose ends
       // are in the bands right next to the hole.
       // Each candidate the proof can move to is tried on the piece from there to past where the
       // proof stopped; the first that holds is taken, else the first it can move to (a slab that
       // fails there again was taken, dropped for the next candidate and taken again in turn).
       std::optional<std::pair<Slab, Proven>> chosen, first_viable;
-      for (int candidate = 0; candidate < 3 && !chosen; ++candidate) {
-        const std::optional<Slab> g = candidate == 0   ? pr.guess(here, ref)
-                                      : candidate == 1 ? pr.near_old_ends(here, slab, ref)
-                                                       : pr.first_band(here, ref);
+      for (int candidate = 0; candidate < (witness_too ? 6 : 3) && !chosen; ++candidate) {
+        const double around = candidate < 3 ? ref : witness;
+        const std::optional<Slab> g = candidate % 3 == 0   ? pr.guess(here, around)
+                                      : candidate % 3 == 1 ? pr.near_old_ends(here, slab, around)
+                                                           : pr.first_band(here, around);
         // The same slab again is no change: the next candidate is tried.
         if (!g || (g->whole == slab.whole && std::abs(g->a - slab.a) < 1e-6 && std::abs(g->b - slab.b) < 1e-6))
           continue;

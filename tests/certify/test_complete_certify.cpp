@@ -1343,3 +1343,31 @@ TEST_CASE("regression: a release from a grasp 1e-9 diameters short of immobiliza
   // certify --fp` lists 7 steps where it says refuted. The planner's own check, in its frame
   // around the object, passed.)
 }
+
+TEST_CASE("regression: new slabs were proposed around a deeper hole that is not the object's", "[certify][complete][regression]") {
+  // `ics plan --criterion complete` of random scenes (scripts/user_scenes.py --criterion complete).
+  // Where a piece of the proof failed, the new slabs were proposed around the slab's middle when
+  // the hole was there, else around the largest jam margin on a grid over the slab: the object's
+  // hole had moved off the middle, and the grid's largest margin was another, deeper hole's.
+  // (1) --seed 9071, random-10: a hexagon 1e3 across, r = 0: step 34 (a rotation move) has the
+  // slab [-2.52, -0.10], the object's hole [-0.83, -0.38] with the proof's witness at -0.549, and
+  // another hole near -1.62 that opens at s = 0.33362; every proposal was around -1.62 and none
+  // could be reached: `undecided` at s = 0.3336. (2) --seed 9068, random-8: a triangle at 1e3,
+  // r = 0.05, step 0 `undecided` at s = 0.981. Both plans' fallbacks, the paper's plans, had 44
+  // and 24 moves against 40 and 23. Now the same proposals are also made around the proof's
+  // witness when the hole is there (after those around the old reference: taking the witness's
+  // alone left a nonagon's split hole unproven at step 6, see the test above).
+  for (const auto& [file, steps] : {std::pair<const char*, size_t>{"hexagon-complete-plan-deeper-hole-in-slab.json", 40},
+                                    {"triangle-complete-plan-rotation-near-merge.json", 23}}) {
+    INFO(file);
+    const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) + "/" + file);
+    REQUIRE(plan.steps.size() == steps);
+    const certify::Report rep = certify::certify_plan(plan);
+    CHECK(rep.verdict == Verdict::Certified);
+    // The kernel's floating-point walk (no code shared with the box certificates) finds every
+    // step caged too.
+    const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
+    CHECK(fp.start_caged);
+    CHECK(fp.first_failure() == -1);
+  }
+}
