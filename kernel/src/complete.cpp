@@ -75,16 +75,58 @@ CompleteSlices::CompleteSlices(const Scene& scene) {
   for (const Vec2& a : poly_)
     for (const Vec2& b : poly_) d.push_back(a - b);
   diff_ = convex_hull(d);
+  const size_t m = diff_.size();
+  for (size_t e = 0; e < m; ++e) {
+    const Vec2 t = (diff_[(e + 1) % m] - diff_[e]).normalized();
+    diff_normals_.push_back(Vec2(t.y(), -t.x()));
+    diff_offsets_.push_back(diff_normals_.back().dot(diff_[e]));
+  }
   origin_ = to_world(scene.object_pose, centroid_);
-  Vec2 mean = Vec2::Zero();
-  for (int i = 0; i < 3; ++i) discs_[i] = scene.discs[i] - origin_, mean += discs_[i] / 3.0;
-  for (int i = 0; i < 3; ++i) jam_lip_ = std::max(jam_lip_, (discs_[i] - mean).norm());
+  for (int i = 0; i < 3; ++i) discs_[i] = scene.discs[i] - origin_;
+  set_jam_lipschitz();
   r_ = scene.disc_radius;
   diam_ = kernel::diameter(poly_);
 }
 
+void CompleteSlices::set_jam_lipschitz() {
+  Vec2 mean = Vec2::Zero();
+  for (int i = 0; i < 3; ++i) mean += discs_[i] / 3.0;
+  jam_lip_ = 0;
+  for (int i = 0; i < 3; ++i) jam_lip_ = std::max(jam_lip_, (discs_[i] - mean).norm());
+}
+
+CompleteSlices CompleteSlices::with_disc(int k, const Vec2& world) const {
+  CompleteSlices out = *this;
+  out.discs_[k] = world - origin_;
+  out.set_jam_lipschitz();
+  return out;
+}
+
+double CompleteSlices::diff_distance(const Vec2& x) const {
+  // Outside, the farthest line is the nearest edge's or the nearest vertex is one of its ends
+  // (the argument of OffsetSolver::sd, offset_fit.cpp).
+  const int m = static_cast<int>(diff_.size());
+  double line_max = -INFINITY;
+  int e = 0;
+  for (int k = 0; k < m; ++k) {
+    const double line = diff_normals_[k].dot(x) - diff_offsets_[k];
+    if (line > line_max) line_max = line, e = k;
+  }
+  if (line_max <= 0) return line_max;
+  const int next = e + 1 == m ? 0 : e + 1;
+  auto along = [&](const Vec2& p) { return -diff_normals_[e].y() * p.x() + diff_normals_[e].x() * p.y(); };
+  const double t = along(x - diff_[e]);
+  if (t > 0 && t < along(diff_[next] - diff_[e])) return line_max;
+  return (x - diff_[t <= 0 ? e : next]).norm();
+}
+
+double CompleteSlices::polygon_distance(const Vec2& x, bool* vertex, int* index) const {
+  const OffsetSolver solver{poly_, normals_, offsets_, {}, diam_, {}};
+  return solver.sd(x, vertex, index);
+}
+
 double CompleteSlices::pair_margin(int i, int j, double theta) const {
-  return r_ - 0.5 * signed_distance(diff_, rotate(-theta, discs_[i] - discs_[j]));
+  return r_ - 0.5 * diff_distance(rotate(-theta, discs_[i] - discs_[j]));
 }
 double CompleteSlices::pair_first_level(int i, int j, double from, double sigma, double level, double length) const {
   const Vec2 d = discs_[i] - discs_[j];
@@ -114,7 +156,7 @@ double CompleteSlices::pair_first_level(int i, int j, double from, double sigma,
   }
   double best = INFINITY;
   for (const Vec2& x : pts) {
-    if (std::abs(signed_distance(diff_, x) - ell) > tol) continue;
+    if (std::abs(diff_distance(x) - ell) > tol) continue;
     double theta = base - std::atan2(x.y(), x.x());
     double t = sigma * (theta - from);
     t = std::fmod(t, 2 * M_PI);

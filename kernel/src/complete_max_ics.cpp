@@ -22,6 +22,10 @@ constexpr int kPairs[3][2] = {{0, 1}, {1, 2}, {0, 2}};
 
 struct Interval {
   double lo, hi;
+  /// Fits at the ends in the configuration the interval was found in, when known: the walks
+  /// from the ends start from them (a cold fit costs ~15 warm ones; the walks' first fits were
+  /// a third of the pool's jam margins fitted cold).
+  FitHint at_lo = {}, at_hi = {};
 };
 
 /// Result of a walk in theta across one step of the motion.
@@ -30,6 +34,7 @@ struct Walk {
   int pair = -1;
   double theta = 0.0;        ///< where the walk stopped
   bool crossed_gap = false;  ///< the jam margin at the step's start was negative somewhere along the walk
+  FitHint at_stop = {};      ///< a fit where the jam walk stopped (either end's), when it did
 };
 
 /// Walks from `from` in direction sigma for at most `length` radians over the step from
@@ -39,7 +44,7 @@ struct Walk {
 /// whole step: at a fixed orientation the pair margin is concave and the jam margin convex in
 /// the travel (docs/math.md, section 7).
 Walk walk(const CompleteSlices& a, const CompleteSlices& b, double from, double sigma, double length, double wall,
-          double pair_eta, bool jam, int* evaluations) {
+          double pair_eta, bool jam, int* evaluations, const FitHint* start = nullptr) {
   Walk w;
   double t_pair = INFINITY;
   for (const CompleteSlices* sl : {&a, &b})
@@ -57,7 +62,8 @@ Walk walk(const CompleteSlices& a, const CompleteSlices& b, double from, double 
   auto classify = [&] {
     if (w.pair_failed && !w.crossed_gap) {
       ++*evaluations;
-      w.crossed_gap = a.jam_margin(w.theta) < 0;
+      FitHint h = start ? *start : FitHint{};
+      w.crossed_gap = a.jam_margin(w.theta, nullptr, &h) < 0;
     }
   };
   if (!jam) {
@@ -67,10 +73,11 @@ Walk walk(const CompleteSlices& a, const CompleteSlices& b, double from, double 
     return w;
   }
   const complete_detail::JamWalk j =
-      complete_detail::walk_jam_joint(a, b, from, sigma, end, -1.05 * wall, 0.05 * wall, evaluations);
+      complete_detail::walk_jam_joint(a, b, from, sigma, end, -1.05 * wall, 0.05 * wall, evaluations, start, start);
   w.crossed_gap = j.went_negative;
   if (std::isfinite(j.t)) {
     w.theta = from + sigma * j.t;
+    w.at_stop = complete_detail::hint_from(j.fit, w.theta);
     return w;
   }
   w.pair_failed = t_pair <= length;
@@ -91,21 +98,24 @@ Walk walk(const CompleteSlices& a, const CompleteSlices& b, double from, double 
 /// at s and s + D).
 template <class At>
 bool hole_lasts(const At& at, const CompleteSlices& a, const CompleteSlices& b, double s, double D, double lo,
-                double hi, double band, int* evaluations) {
+                double hi, double band, int* evaluations, const FitHint& near = {}) {
   std::optional<CompleteSlices> before, after;
   auto lasts_at = [&](double theta) {
-    const double j0 = a.jam_margin(theta), j1 = b.jam_margin(theta);
+    // From a fit in the interval (its end's, in `a`; no worse than a cold fit where its basis
+    // does not hold at theta, 15 times cheaper where it does), then each from the one before.
+    FitHint h = near;
+    const double j0 = a.jam_margin(theta, nullptr, &h), j1 = b.jam_margin(theta, nullptr, &h);
     *evaluations += 2;
     if (j0 + j1 > D) return true;
     if (j1 > 0) {
       if (!after) after.emplace(at(s + 2 * D));
       ++*evaluations;
-      if (after->jam_margin(theta) <= j1) return true;
+      if (after->jam_margin(theta, nullptr, &h) <= j1) return true;
     }
     if (j0 >= -band) {
       if (!before) before.emplace(at(s - D));
       ++*evaluations;
-      if (before->jam_margin(theta) <= j0) return true;
+      if (before->jam_margin(theta, nullptr, &h) <= j0) return true;
     }
     return false;
   };
@@ -121,14 +131,17 @@ bool hole_lasts(const At& at, const CompleteSlices& a, const CompleteSlices& b, 
 /// Radians: the hole scan joins holes closer than this.
 constexpr double kNoiseGap = 1e-9;
 
-/// The sub-intervals of [a, b] where the jam margin is >= -eta (the hole, within eta).
-std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, double eta, int* evaluations) {
+/// The sub-intervals of [a, b] where the jam margin is >= -eta (the hole, within eta), with the
+/// fits at their ends. `start`, when set, is a fit at or near a (its basis is tried first).
+std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, double eta, int* evaluations,
+                               const FitHint& start = {}) {
   std::vector<Interval> out;
   double theta = a;
-  FitHint hint;  // each walk starts from the fit where the last one stopped
+  FitHint hint = start;  // each walk starts from the fit where the last one stopped
   bool inside = sl.jam_margin(a, nullptr, &hint) >= -eta;
   ++*evaluations;
-  double start = a;
+  double start_theta = a;
+  FitHint start_hint = hint;
   for (int guard = 0; guard < 100000 && theta < b; ++guard) {
     // Inside: to where the margin falls to -2 eta; outside: to where it climbs back to -eta
     // (walk_jam stops where sign * margin <= level + tolerance).
@@ -140,18 +153,20 @@ std::vector<Interval> holes_in(const CompleteSlices& sl, double a, double b, dou
     theta += std::max(w.t, 1e-15);
     hint = complete_detail::hint_from(w.fit, theta);
     if (inside) {
-      out.push_back({start, theta});
+      out.push_back({start_theta, theta, start_hint, hint});
     } else if (!out.empty() && theta - out.back().hi < kNoiseGap) {
       // A band narrower than that between two holes is the margin's rounding near a flat neck
       // (one scan cut 12399 holes there): one hole (conservative, as for shallow bands).
-      start = out.back().lo;
+      start_theta = out.back().lo;
+      start_hint = out.back().at_lo;
       out.pop_back();
     } else {
-      start = theta;
+      start_theta = theta;
+      start_hint = hint;
     }
     inside = !inside;
   }
-  if (inside) out.push_back({start, b});
+  if (inside) out.push_back({start_theta, b, start_hint, {}});
   return out;
 }
 
@@ -159,8 +174,11 @@ std::vector<Interval> merged(std::vector<Interval> v) {
   std::sort(v.begin(), v.end(), [](const Interval& x, const Interval& y) { return x.lo < y.lo; });
   std::vector<Interval> out;
   for (const Interval& x : v) {
-    if (!out.empty() && x.lo <= out.back().hi) out.back().hi = std::max(out.back().hi, x.hi);
-    else out.push_back(x);
+    if (!out.empty() && x.lo <= out.back().hi) {
+      if (x.hi > out.back().hi) out.back().hi = x.hi, out.back().at_hi = x.at_hi;
+    } else {
+      out.push_back(x);
+    }
   }
   return out;
 }
@@ -253,11 +271,8 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
   // that succeeds with D is followed by one of half the rest, not by one of 2 D past the bound:
   // 30 steps to the travel tolerance, not 60).
   double bound = INFINITY;
-  Scene moved = scene;
-  auto slices_at = [&](double travel) {
-    moved.discs[k] = scene.discs[k] + travel * v;
-    return CompleteSlices(moved);
-  };
+  const CompleteSlices base(scene);
+  auto slices_at = [&](double travel) { return base.with_disc(k, scene.discs[k] + travel * v); };
   Walk last_fail;
   bool vanished = false;
   double vanished_theta = 0;  ///< the middle of the reachable interval that vanished
@@ -297,26 +312,28 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
         break;
       }
       const double room = two_pi - (I.hi - I.lo);
-      const Walk up = walk(sl, next, I.hi, +1, room, wall, pair_tol, true, &out.evaluations);
+      const Walk up = walk(sl, next, I.hi, +1, room, wall, pair_tol, true, &out.evaluations,
+                           I.at_hi.set ? &I.at_hi : nullptr);
       if (up.pair_failed) {
         ok = false, last_fail = up;
         break;
       }
-      const Walk down = walk(sl, next, I.lo, -1, room - (up.theta - I.hi), wall, pair_tol, true, &out.evaluations);
+      const Walk down = walk(sl, next, I.lo, -1, room - (up.theta - I.hi), wall, pair_tol, true, &out.evaluations,
+                             I.at_lo.set ? &I.at_lo : nullptr);
       if (down.pair_failed) {
         ok = false, last_fail = down;
         break;
       }
-      if (!hole_lasts(slices_at, sl, next, s, D, I.lo, I.hi, band, &out.evaluations)) {
+      if (!hole_lasts(slices_at, sl, next, s, D, I.lo, I.hi, band, &out.evaluations, I.at_lo)) {
         ok = false, lasts = false, vanished_theta = 0.5 * (I.lo + I.hi);
         break;
       }
-      ext.push_back({down.theta, up.theta});
+      ext.push_back({down.theta, up.theta, down.at_stop, up.at_stop});
     }
     if (ok) {
       std::vector<Interval> holes;
       for (const Interval& E : merged(ext)) {
-        const auto h = holes_in(next, E.lo, E.hi, band, &out.evaluations);
+        const auto h = holes_in(next, E.lo, E.hi, band, &out.evaluations, E.at_lo);
         holes.insert(holes.end(), h.begin(), h.end());
       }
       // A hole of the extension that meets no reachable interval lies past a jam band the
@@ -350,7 +367,7 @@ void walk_motion(const Scene& scene, int k, const Vec2& dir, std::vector<Interva
       if (!lost && !holes.empty()) {
         const CompleteSlices half = slices_at(s + 0.5 * D);
         for (const Interval& E : merged(ext)) {
-          for (const Interval& h : holes_in(half, E.lo, E.hi, band, &out.evaluations)) {
+          for (const Interval& h : holes_in(half, E.lo, E.hi, band, &out.evaluations, E.at_lo)) {
             bool reachable = false, kept = false;
             for (const Interval& I : reach) reachable = reachable || (h.lo <= I.hi && h.hi >= I.lo);
             for (const Interval& g : holes) kept = kept || (h.lo <= g.hi && h.hi >= g.lo);

@@ -23,7 +23,7 @@ JamBound jam_bound(const CompleteSlices& sl, double theta, const OffsetFit& fit)
     const Vec2 x = rotate(-theta, sl.discs()[i]) - fit.u;
     bool vertex = false;
     int index = 0;
-    signed_distance_feature(poly, x, &vertex, &index);
+    sl.polygon_distance(x, &vertex, &index);
     if (vertex) {
       n[i] = x - poly[index];
       if (!(n[i].norm() > 0)) return out;

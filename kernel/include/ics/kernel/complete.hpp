@@ -125,6 +125,9 @@ CompleteCage hole_interval(const Scene& scene, double theta, const CompleteOptio
 class CompleteSlices {
  public:
   explicit CompleteSlices(const Scene& scene);
+  /// The same configuration with disc k's centre at `world` (the polygon's data are kept: a
+  /// motion walk makes five configurations per step of one disc, and P - P is a hull of n^2 points).
+  CompleteSlices with_disc(int k, const Vec2& world) const;
   /// r - sd(R(-theta)(Q_i - Q_j), P - P) / 2: > 0 iff the C-obstacles of i and j meet.
   double pair_margin(int i, int j, double theta) const;
   /// s*(theta) - r (OffsetFit of the three discs): >= 0 iff there is no common point.
@@ -138,6 +141,9 @@ class CompleteSlices {
   /// in closed form, where the circle of R(-theta)(Q_i - Q_j) meets the offset boundary of P - P
   /// (lines of its edges, circles of its vertices). A touch counts as a crossing.
   double pair_first_level(int i, int j, double from, double sigma, double level, double length) const;
+  /// sd(x, P) for P centred (polygon()), with its nearest feature, in one pass over the edges'
+  /// lines (signed_distance_feature's value to rounding; its feature but at near ties).
+  double polygon_distance(const Vec2& x, bool* vertex, int* index) const;
   /// Lipschitz constants in theta.
   double pair_lipschitz(int i, int j) const;
   double jam_lipschitz() const { return jam_lip_; }
@@ -163,6 +169,12 @@ class CompleteSlices {
  private:
   std::vector<Vec2> poly_, normals_, diff_;  ///< P centred, its outward normals, P - P
   std::vector<double> offsets_;
+  std::vector<Vec2> diff_normals_;       ///< outward unit normals of P - P's edges
+  std::vector<double> diff_offsets_;     ///< and their lines' offsets
+  /// sd(x, P - P) in one pass over its lines (as the offset fit's), equal to signed_distance's
+  /// to rounding: the pair margins' inner loop.
+  double diff_distance(const Vec2& x) const;
+  void set_jam_lipschitz();
   std::array<Vec2, 3> discs_;
   Vec2 origin_, centroid_;
   double r_ = 0, diam_ = 1, jam_lip_ = 0;
