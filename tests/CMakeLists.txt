@@ -37,6 +37,7 @@ target_link_libraries(test_certify PRIVATE ics::planner ics::certify gmpxx gmp) 
 target_compile_definitions(test_certify PRIVATE ICS_TEST_CASES="${CMAKE_CURRENT_SOURCE_DIR}/certify/cases")
 ics_test(test_pipeline pipeline/test_certified_plan.cpp)
 target_link_libraries(test_pipeline PRIVATE ics::pipeline)
+target_compile_definitions(test_pipeline PRIVATE ICS_TEST_CASES="${CMAKE_CURRENT_SOURCE_DIR}/pipeline/cases")
 # The filter's internals (certify/src): CGAL's flags (-frounding-math) and headers, as in ics::certify.
 ics_test(test_certify_filter certify/test_bernstein.cpp)
 target_link_libraries(test_certify_filter PRIVATE ics::certify CGAL::CGAL ${MPFI_LIBRARY})

@@ -63,6 +63,16 @@ bool squeezes(const Scene& s, int disc, const Vec2& to, double theta, double tol
 }
 }  // namespace
 
+bool pinches_on_the_way(const Scene& scene, const std::array<Vec2, 3>& discs, const k::ReachableSet& reach, int disc,
+                        const Vec2& to, const Options& o) {
+  if (reach.intervals.empty()) return false;
+  Scene s = scene;
+  s.discs = discs;
+  const double diam = k::diameter(s.polygon);
+  const double tol = std::max(o.overlap_tolerance * diam, k::scene_rounding(s));
+  return squeezes(s, disc, to, 0.5 * (reach.intervals[0][0] + reach.intervals[0][1]), tol, 0.05 * o.slack * diam);
+}
+
 CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2, 3>& discs,
                                       const k::ReachableSet& reach, int disc, const Vec2& to,
                                       const MoveDemand& demand, const Options& o) {
@@ -91,9 +101,7 @@ CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2,
               !r.reach.intervals.empty();
   if (out.caged && demand.sample_squeezes && r.reach.intervals.size() == 1) {
     // The hole must not vanish on the way (sampled over the move itself, not its margin).
-    const double tol = std::max(o.overlap_tolerance * diam, k::scene_rounding(s));
-    const double pinch = 0.05 * o.slack * diam;
-    if (squeezes(s, disc, to, 0.5 * (reach.intervals[0][0] + reach.intervals[0][1]), tol, pinch)) {
+    if (pinches_on_the_way(scene, discs, reach, disc, to, o)) {
       out.caged = false;
       out.event.kind = k::CompleteMotionEvent::Kind::Vanishes;
     }

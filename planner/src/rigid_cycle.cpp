@@ -53,6 +53,8 @@ void record(CycleMoves& out, const Planned& m, const Pose& from, const Pose& to,
 }
 
 /// The cycle checked with the ICS criterion, move by move from the configuration it starts in.
+/// Under the complete criterion a closing move is also sampled for pinches on the way (the
+/// plan's check does that to every move; the ICS region can thin out before the end).
 CycleMoves ics_cycle(const k::CageFrame& f, const Scene& s, const std::array<Vec2, 3>& current, const Pose& from,
                      const Pose& to, const std::vector<Planned>& moves, const char* what, const Options& o) {
   CycleMoves out;
@@ -67,6 +69,10 @@ CycleMoves ics_cycle(const k::CageFrame& f, const Scene& s, const std::array<Vec
     // of the written numbers cannot decide the exact verdict.
     const bool closes = p.closing && m.event.kind == k::CageEvent::Kind::Immobilized;
     if (m.length > 0 && !closes && m.allowed < m.length * (1 + o.safety)) return out;
+    if (p.closing && o.criterion == k::Criterion::Complete) {
+      const std::optional<k::ReachableSet> reach = complete_reach(s, q, from, o);
+      if (!reach || pinches_on_the_way(s, q, *reach, p.disc, p.target, o)) return out;
+    }
     q[p.disc] = p.target;
     record(out, p, from, to, what);
   }

@@ -4,6 +4,7 @@
 
 #include "ics/io/json.hpp"
 #include "ics/io/plan_io.hpp"
+#include "ics/io/scene_io.hpp"
 #include "ics/pipeline/certified_plan.hpp"
 #include "ics/planner/plan_check.hpp"
 
@@ -108,4 +109,33 @@ TEST_CASE("pipeline: bad input under the complete criterion is an error, not a f
   CHECK(c.result.status == pl::Status::InvalidInput);
   CHECK_FALSE(c.fallback_from);
   CHECK_FALSE(c.written.checked);
+}
+
+TEST_CASE("regression: a closing move the paper's criterion accepted pinched the complete hole, and the paper's "
+          "plan was written instead of the complete one",
+          "[pipeline][complete]") {
+  // scripts/user_scenes.py --random 12 --seed 9074 --criterion complete, random-2: a 7-gon at 1e6,
+  // scale 1e3, r = 50, discs at home positions. A rotation cycle passed the ICS check (its closing
+  // move caged 2.4 times as far as it goes), but the object's hole thins to 6e-12 of the diameter
+  // at 0.99976 of that move and widens again to its end: the plan's own check (the complete walk
+  // and its pinch sampling) refused step 29, the planner reported the complete plan degenerate,
+  // and the paper's plan (39 moves) was written. Now a closing move of a cycle the ICS check
+  // accepts is sampled for pinches too under the complete criterion; the exact certifier is the
+  // oracle.
+  const io::SceneSpec scene = io::load_scene(std::string(ICS_TEST_CASES) + "/heptagon-closing-move-pinches-hole.json");
+  const std::array<io::Number, 3> goal{io::Number{"1605618.4849699745", 1605618.4849699745},
+                                       io::Number{"2275528.7010387266", 2275528.7010387266},
+                                       io::Number{"-2.7999009535727399", -2.7999009535727399}};
+  pl::Options complete;
+  complete.criterion = kernel::Criterion::Complete;
+  const pp::CertifiedPlan c = pp::plan_certified(scene, goal, complete);
+  REQUIRE(c.result.status == pl::Status::Solved);
+  CHECK_FALSE(c.fallback_from);
+  CHECK(c.result.criterion == kernel::Criterion::Complete);
+  CHECK(c.written.certified());
+  CHECK(c.result.captured);
+  // Fewer moves than the paper's criterion's plan of the scene.
+  const pl::PlanResult by_ics = pl::plan_scene(scene, goal, pl::Options{});
+  REQUIRE(by_ics.status == pl::Status::Solved);
+  CHECK(c.result.plan.steps.size() < by_ics.plan.steps.size());
 }

@@ -34,6 +34,15 @@ struct MoveDemand {
   bool sample_squeezes = false;
 };
 
+/// The sampling of MoveDemand::sample_squeezes alone: the object's hole, followed from the
+/// middle of reach's first interval, vanishes on the way or thins below the pinch (0.05 of the
+/// slack) before the end. For a cycle the paper's criterion accepted under the complete one: a
+/// rotation cycle's closing move, caged by the ICS criterion 2.4 times as far as it goes, thinned
+/// the hole to 6e-12 of the diameter at 0.99976 of the move; the plan's own check refused it, and
+/// the paper's plan was written instead of the complete one.
+bool pinches_on_the_way(const Scene& scene, const std::array<Vec2, 3>& discs, const kernel::ReachableSet& reach,
+                        int k, const Vec2& to, const Options& options);
+
 /// Moving disc k straight from discs[k] to `to` with the object anywhere in `reach`: caged the
 /// whole way, and what `demand` asks for.
 CompleteMoveCheck check_move_complete(const Scene& scene, const std::array<Vec2, 3>& discs,
