@@ -1,4 +1,5 @@
 // `ics caged`, `ics escape`, `ics capture-region`: the complete caging criterion (COMPLETE.md).
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -72,8 +73,15 @@ void require_usable(const k::CompleteCage& c) {
   if (c.status == k::CompleteStatus::Collides) throw io::InputError("discs", c.message);
 }
 
-int run_caged(const std::string& path, bool as_json) {
-  const k::CompleteCage c = planner::caged(load_scene_for_complete(path));
+/// The complete test's options for --tolerance (relative to the diameter), as `ics maxics` takes it.
+k::CompleteOptions cage_options(double tolerance) {
+  k::CompleteOptions o;
+  o.contact_tolerance = std::max(tolerance, 1e-12);
+  return o;
+}
+
+int run_caged(const std::string& path, bool as_json, double tolerance) {
+  const k::CompleteCage c = planner::caged(load_scene_for_complete(path), cage_options(tolerance));
   require_usable(c);
   if (as_json) {
     print_json(cage_json(c));
@@ -91,10 +99,12 @@ int run_caged(const std::string& path, bool as_json) {
   return c.caged() ? 0 : 1;
 }
 
-int run_escape(const std::string& path, bool as_json, const std::string& svg, bool force) {
+int run_escape(const std::string& path, bool as_json, const std::string& svg, bool force, double tolerance) {
   const planner::FramedScene scene = load_scene_for_complete(path);
   const k::Scene& s = scene.world;
-  const k::EscapePath e = planner::escape_path(scene);
+  k::EscapeOptions eo;
+  eo.cage = cage_options(tolerance);
+  const k::EscapePath e = planner::escape_path(scene, eo);
   require_usable(e.cage);
   if (!svg.empty() && e.status == k::EscapeStatus::Found)
     write_output(svg, escape_picture(s, e, file_name(path) + ": escape path (complete criterion)").str(), force, {path});
@@ -155,19 +165,26 @@ void add_complete_commands(CLI::App& app, std::function<int()>& action) {
     std::string scene, svg, fixed;
     bool json = false, force = false;
     int grid = 120;
+    double tol = k::kDefaultOverlapTolerance;
   };
   auto o = std::make_shared<Opts>();
   auto* c = app.add_subcommand("caged", "decide the complete criterion: can the object get away? (exit 0 caged, 1 escapes)");
   c->add_option("scene", o->scene, "scene file")->required();
   c->add_flag("--json", o->json, "print one JSON object");
-  c->callback([o, &action] { action = [o] { return run_caged(o->scene, o->json); }; });
+  c->add_option("--tolerance", o->tol,
+                "contact tolerance relative to the polygon's diameter: discs overlapping the object by less "
+                "touch it (default 1e-9)")
+      ->check(tolerance_check());
+  c->callback([o, &action] { action = [o] { return run_caged(o->scene, o->json, o->tol); }; });
 
   auto* e = app.add_subcommand("escape", "an explicit escape path of object poses (exit 0 found, 1 caged, 4 not found)");
   e->add_option("scene", o->scene, "scene file")->required();
   e->add_flag("--json", o->json, "print one JSON object with the path");
   e->add_option("--svg", o->svg, "draw the path to this SVG file");
   e->add_flag("--force", o->force, "replace an existing output file");
-  e->callback([o, &action] { action = [o] { return run_escape(o->scene, o->json, o->svg, o->force); }; });
+  e->add_option("--tolerance", o->tol, "contact tolerance relative to the polygon's diameter (default 1e-9)")
+      ->check(tolerance_check());
+  e->callback([o, &action] { action = [o] { return run_escape(o->scene, o->json, o->svg, o->force, o->tol); }; });
 
   auto* r = app.add_subcommand("capture-region", "where the third disc cages the object, two discs fixed");
   r->add_option("scene", o->scene, "scene file")->required();

@@ -17,6 +17,33 @@ ok '[[ "$out" == *"\"criterion\": \"complete\""* && *"\"caged\": true"* && *"\"k
 "$ics" escape "$data/pentagon-loose.json" --svg "$tmp/none.svg" > /dev/null; st=$?
 ok '[ $st -eq 1 ] && [ ! -e "$tmp/none.svg" ]'
 
+# --tolerance (relative to the diameter, as for `ics maxics`): the grasp with disc 0 pushed 1e-6
+# diameters into its edge overlaps the object (exit 2, named); with a tolerance of 1e-5 it touches,
+# and the grasp is caged (exit 0; `escape`: exit 1). Out of range: exit 2.
+$py - "$data/pentagon-loose.json" "$tmp/pushed.json" <<'PY'
+import json, math, sys
+s = json.load(open(sys.argv[1])); P = s["polygon"]; r = float(s["disc_radius"])
+x0, y0, th = (float(v) for v in s["object_pose"]); c, sn = math.cos(th), math.sin(th)
+d = max(math.dist(a, b) for a in P for b in P)
+discs = []
+for k, (e, t) in enumerate(zip(s["grasp"]["edges"], s["grasp"]["at"])):
+    a, b = P[e], P[(e + 1) % len(P)]; t = float(t)
+    px, py = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+    L = math.dist(a, b); nx, ny = (b[1] - a[1]) / L, -(b[0] - a[0]) / L  # outward (counter-clockwise)
+    out = r - (1e-6 * d if k == 0 else -1e-12 * d)
+    qx, qy = px + out * nx, py + out * ny
+    discs.append([repr(x0 + c * qx - sn * qy), repr(y0 + sn * qx + c * qy)])
+s["discs"] = discs; s["contact_edges"] = s["grasp"]["edges"]; del s["grasp"]
+json.dump(s, open(sys.argv[2], "w"))
+PY
+"$ics" caged "$tmp/pushed.json" > /dev/null 2> "$tmp/pushed.err"; st=$?
+ok '[ $st -eq 2 ] && grep -qi "overlap" "$tmp/pushed.err"'
+"$ics" caged "$tmp/pushed.json" --tolerance 1e-5 > "$tmp/pushed.txt"; st=$?
+ok '[ $st -eq 0 ] && grep -q "^caged" "$tmp/pushed.txt"'
+"$ics" escape "$tmp/pushed.json" --tolerance 1e-5 > /dev/null; st=$?; ok '[ $st -eq 1 ]'
+"$ics" caged "$tmp/pushed.json" --tolerance 0.5 > /dev/null 2> "$tmp/tol.err"; st=$?
+ok '[ $st -eq 2 ] && grep -q "^ics: --tolerance: must be a number in \[0, 0.01)" "$tmp/tol.err"'
+
 # The same object with disc 1 moved away: escapes, with a path.
 cat > "$tmp/loose.json" <<'JSON'
 {"polygon": [[0, 0], [2, 0], [2.5, 1.2], [1, 2], [-0.5, 1.1]], "disc_radius": "0.1",
