@@ -104,20 +104,9 @@ CompleteSlices CompleteSlices::with_disc(int k, const Vec2& world) const {
 
 double CompleteSlices::diff_distance(const Vec2& x) const {
   // Outside, the farthest line is the nearest edge's or the nearest vertex is one of its ends
-  // (the argument of OffsetSolver::sd, offset_fit.cpp).
-  const int m = static_cast<int>(diff_.size());
-  double line_max = -INFINITY;
-  int e = 0;
-  for (int k = 0; k < m; ++k) {
-    const double line = diff_normals_[k].dot(x) - diff_offsets_[k];
-    if (line > line_max) line_max = line, e = k;
-  }
-  if (line_max <= 0) return line_max;
-  const int next = e + 1 == m ? 0 : e + 1;
-  auto along = [&](const Vec2& p) { return -diff_normals_[e].y() * p.x() + diff_normals_[e].x() * p.y(); };
-  const double t = along(x - diff_[e]);
-  if (t > 0 && t < along(diff_[next] - diff_[e])) return line_max;
-  return (x - diff_[t <= 0 ? e : next]).norm();
+  // (the argument of OffsetSolver::sd, offset_fit.cpp), on P - P's lines.
+  const OffsetSolver solver{diff_, diff_normals_, diff_offsets_, {}, diam_, {}};
+  return solver.sd(x, nullptr, nullptr);
 }
 
 double CompleteSlices::polygon_distance(const Vec2& x, bool* vertex, int* index) const {
