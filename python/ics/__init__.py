@@ -65,12 +65,14 @@ class Scene:
     def to_dict(self):
         return _json.loads(self._core.to_json())
 
-    def max_ics(self, disc, direction, exact=False, digits=30, criterion="ics"):
+    def max_ics(self, disc, direction, exact=False, digits=30, criterion="ics", tolerance=1e-9):
         """MaxICS of `disc` along `direction`: a dict with `value` (a float; exact: the correctly
         rounded decimal string, with `interval` = (Fraction lo, Fraction hi) around the exact value),
         and the `event` that ends the cage. criterion="complete": can the object get away at all
-        (exact: a rigorous bracket, a certified move below and a proven escape above, ~1e-9 wide)."""
-        r = self._core.max_ics(disc, tuple(float(x) for x in direction), exact, digits, criterion)
+        (exact: a rigorous bracket, a certified move below and a proven escape above, ~1e-9 wide).
+        `tolerance` (floating point only, as `ics maxics --tolerance`): discs overlapping the object
+        by less than this many diameters touch it."""
+        r = self._core.max_ics(disc, tuple(float(x) for x in direction), exact, digits, criterion, tolerance)
         if exact:
             r["interval"] = (_Fraction(r.pop("lo")), _Fraction(r.pop("hi")))
         return r
@@ -79,13 +81,14 @@ class Scene:
         """theta (numpy), the contact curve and the twelve critical curves (numpy, NaN where absent)."""
         return self._core.curves(disc, tuple(float(x) for x in direction), samples)
 
-    def caged(self):
-        """The complete criterion: the object's orientation interval, its ends, the margin."""
-        return self._core.caged()
+    def caged(self, tolerance=1e-9):
+        """The complete criterion: the object's orientation interval, its ends, the margin.
+        `tolerance` as `ics caged --tolerance` (relative to the diameter)."""
+        return self._core.caged(tolerance)
 
-    def escape(self):
+    def escape(self, tolerance=1e-9):
         """An escape path (numpy array of poses x, y, theta) when the object is not caged."""
-        return self._core.escape()
+        return self._core.escape(tolerance)
 
 
 class Report(dict):

@@ -4,6 +4,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -49,10 +50,16 @@ io::SceneSpec scene_from_text(const std::string& text) { return io::parse_scene(
 io::PlanSpec plan_from_text(const std::string& text) { return io::parse_plan(io::parse_json(text)); }
 
 /// The scene in its own frame (translation and a power-of-two scale), as `ics maxics` computes.
-k::Scene local_scene(const io::SceneSpec& s, double* scale) {
+k::Scene local_scene(const io::SceneSpec& s, double* scale, double tolerance = k::kDefaultOverlapTolerance) {
   const pl::PlanFrame frame = pl::PlanFrame::of_scene(s);
   *scale = frame.scale();
-  return pl::checked_local_scene(s, frame, k::kDefaultOverlapTolerance);
+  return pl::checked_local_scene(s, frame, tolerance);
+}
+
+/// The tool's --tolerance (relative to the diameter), checked as it checks it.
+double checked_tolerance(double t) {
+  if (!(t >= 0 && t < 1e-2)) throw io::InputError("tolerance", "must be a number in [0, 0.01), got " + std::to_string(t));
+  return t;
 }
 
 k::Vec2 direction(const std::pair<double, double>& d) {
@@ -81,8 +88,9 @@ py::dict cage_dict(const k::CompleteCage& c) {
 }
 
 py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, bool exact, int digits,
-                 const std::string& criterion) {
+                 const std::string& criterion, double tolerance) {
   if (disc < 0 || disc > 2) throw io::InputError("disc", "must be 0, 1 or 2");
+  checked_tolerance(tolerance);
   const k::Vec2 dir = direction(dir_in);
   if (criterion != "ics" && criterion != "complete") throw io::InputError("criterion", "must be 'ics' or 'complete'");
   if (exact) {
@@ -121,12 +129,14 @@ py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, b
                     "decided_by"_a = ce::to_string(r.decided_by));
   }
   double scale = 1;
-  const k::Scene local = local_scene(s.spec, &scale);
+  const k::Scene local = local_scene(s.spec, &scale, tolerance);
   if (criterion == "complete") {
     k::CompleteMaxIcs r;
     {
       py::gil_scoped_release release;
-      r = k::max_ics_complete(local, disc, dir);
+      k::CompleteMotionOptions mo;  // as `ics maxics --criterion complete --tolerance`
+      mo.cage.contact_tolerance = std::max(tolerance, 1e-12);
+      r = k::max_ics_complete(local, disc, dir, mo);
     }
     if (r.status != k::MaxIcsStatus::Ok) throw io::InputError("discs", r.message);
     py::dict event("kind"_a = k::to_string(r.event.kind), "theta"_a = r.event.theta, "description"_a = r.message);
@@ -134,7 +144,9 @@ py::dict max_ics(const PyScene& s, int disc, std::pair<double, double> dir_in, b
     return py::dict("value"_a = r.max_ics * scale, "event"_a = event, "criterion"_a = "complete",
                     "arithmetic"_a = "double");
   }
-  const k::MaxIcsResult r = k::max_ics(local, disc, dir);
+  k::KernelOptions ko;
+  ko.overlap_tolerance = tolerance;
+  const k::MaxIcsResult r = k::max_ics(local, disc, dir, ko);
   if (r.status != k::MaxIcsStatus::Ok) throw io::InputError("discs", r.message);
   py::dict event("kind"_a = r.event.kind == k::CageEvent::Kind::Crossing ? "crossing" : "immobilized",
                  "source"_a = k::canonical_source(r.event.source), "theta"_a = r.event.theta);
@@ -172,24 +184,34 @@ py::dict curves(const PyScene& s, int disc, std::pair<double, double> dir_in, in
   return py::dict("theta"_a = theta, "contact"_a = contact, "critical"_a = critical, "conditions"_a = conditions);
 }
 
-py::dict caged(const PyScene& s) {
+/// The complete test's options for a tolerance (as `ics caged --tolerance`).
+k::CompleteOptions cage_options(double tolerance) {
+  k::CompleteOptions o;
+  o.contact_tolerance = std::max(checked_tolerance(tolerance), 1e-12);
+  return o;
+}
+
+py::dict caged(const PyScene& s, double tolerance) {
   const pl::FramedScene scene = pl::framed_scene(s.spec);  // as `ics caged`: in the scene's frame
+  const k::CompleteOptions co = cage_options(tolerance);
   k::CompleteCage c;
   {
     py::gil_scoped_release release;
-    c = pl::caged(scene);
+    c = pl::caged(scene, co);
   }
   if (c.status == k::CompleteStatus::InvalidInput) throw io::InputError("scene", c.message);
   if (c.status == k::CompleteStatus::Collides) throw io::InputError("discs", c.message);
   return cage_dict(c);
 }
 
-py::dict escape(const PyScene& s) {
+py::dict escape(const PyScene& s, double tolerance) {
   const pl::FramedScene scene = pl::framed_scene(s.spec);
+  k::EscapeOptions eo;
+  eo.cage = cage_options(tolerance);
   k::EscapePath e;
   {
     py::gil_scoped_release release;
-    e = pl::escape_path(scene);
+    e = pl::escape_path(scene, eo);
   }
   if (e.status == k::EscapeStatus::InvalidInput) throw io::InputError("scene", e.message);
   if (e.status == k::EscapeStatus::Collides) throw io::InputError("discs", e.message);
@@ -351,10 +373,11 @@ PYBIND11_MODULE(_ics, m) {
       .def_static("from_text", [](const std::string& t) { return PyScene{scene_from_text(t)}; })
       .def_static("from_path", [](const std::string& p) { return PyScene{io::load_scene(p)}; })
       .def("to_json", [](const PyScene& s) { return io::scene_to_json(s.spec); })
-      .def("max_ics", &max_ics, "disc"_a, "direction"_a, "exact"_a = false, "digits"_a = 30, "criterion"_a = "ics")
+      .def("max_ics", &max_ics, "disc"_a, "direction"_a, "exact"_a = false, "digits"_a = 30, "criterion"_a = "ics",
+           "tolerance"_a = k::kDefaultOverlapTolerance)
       .def("curves", &curves, "disc"_a, "direction"_a, "samples"_a = 721)
-      .def("caged", &caged)
-      .def("escape", &escape)
+      .def("caged", &caged, "tolerance"_a = k::kDefaultOverlapTolerance)
+      .def("escape", &escape, "tolerance"_a = k::kDefaultOverlapTolerance)
       .def("grasps", &grasps, "top"_a = 5)
       .def("plan", &plan, "goal"_a, "method"_a = "direct", "max_moves"_a = 20000, "criterion"_a = "ics",
            "certify"_a = true);

@@ -151,6 +151,52 @@ def test_caged_and_escape():
     assert list(e["path"][0]) == [0.3, -0.2, 0.25]
 
 
+def pushed_grasp(depth):
+    """The pentagon's grasp (data/pentagon-loose.json) with disc 0 `depth` diameters into its edge."""
+    s = json.load(open(os.path.join(DATA, "pentagon-loose.json")))
+    P, r = s["polygon"], float(s["disc_radius"])
+    x0, y0, th = (float(v) for v in s["object_pose"])
+    d = max(math.dist(a, b) for a in P for b in P)
+    discs = []
+    for k, (e, t) in enumerate(zip(s["grasp"]["edges"], s["grasp"]["at"])):
+        a, b = P[e], P[(e + 1) % len(P)]
+        t = float(t)
+        px, py = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+        L = math.dist(a, b)
+        nx, ny = (b[1] - a[1]) / L, -(b[0] - a[0]) / L
+        out = r - (depth * d if k == 0 else -1e-12 * d)
+        qx, qy = px + out * nx, py + out * ny
+        discs.append([x0 + math.cos(th) * qx - math.sin(th) * qy, y0 + math.sin(th) * qx + math.cos(th) * qy])
+    s["discs"], s["contact_edges"] = discs, s.pop("grasp")["edges"]
+    return s
+
+
+def test_tolerance_as_the_tool_takes_it(tmp_path):
+    # A disc 1e-6 diameters into the object: refused at the default tolerance (1e-9), touching at
+    # 1e-5, as `ics caged/escape/maxics --tolerance` decide it; out of [0, 0.01): an input error.
+    d = pushed_grasp(1e-6)
+    s = ics.Scene.load(d)
+    with pytest.raises(ics.InputError) as err:
+        s.caged()
+    assert err.value.field == "discs"
+    c = s.caged(tolerance=1e-5)
+    path = tmp_path / "pushed.json"
+    path.write_text(json.dumps(d))
+    tool = tool_json("caged", str(path), "--tolerance", "1e-5")
+    assert c["caged"] and tool["caged"] and c["interval"] == tuple(tool["interval"])
+    assert s.escape(tolerance=1e-5)["status"] == "caged"
+    for criterion in ("ics", "complete"):
+        m = s.max_ics(1, (0.3, 1.0), criterion=criterion, tolerance=1e-5)
+        t = tool_json("maxics", str(path), "--disc", "1", "--dir", "0.3,1.0", "--criterion", criterion, "--tolerance", "1e-5")
+        assert m["value"] == pytest.approx(t["max_ics"], rel=1e-12)
+        with pytest.raises(ics.InputError):
+            s.max_ics(1, (0.3, 1.0), criterion=criterion)
+    for bad in (-1e-9, 0.5, float("nan")):
+        with pytest.raises(ics.InputError) as err:
+            s.caged(tolerance=bad)
+        assert err.value.field == "tolerance"
+
+
 def test_caged_decides_the_scene_as_written_far_away():
     # Regression: in world doubles a scene 1e6 away at scale 1e-3 was caged within its rounding;
     # as written (the tool's `caged`, in the scene's frame) it escapes. The module decides as the tool.
