@@ -39,6 +39,23 @@ for k in 0 $((steps / 2)) "$steps"; do
   page_pose=$(sed -E 's/.*data-pose="([^"]*)".*/\1/' <<< "$s")
   ok 'same_pose "$page_pose" "$(pose_after $k)"'
 done
+# The cage slice is drawn from where the discs cage the object: at every step of a plan from a
+# grasp, and in a plan from home positions only once its approach moves end (before, the three
+# lines' triangle was drawn as if it were a cage).
+ok '[[ "$(state "$(dom "$tmp/v.html#step=0")")" == *"data-slice=\"shown\""* ]]'
+# The paper's demo scene: the unit triangle, the discs 1.5 out along its midpoints' normals.
+cat > "$tmp/home-scene.json" <<'JSON'
+{"polygon": [[0, 0], [1, 0], ["1/2", "0.8660254037844386"]], "disc_radius": "0.05", "object_pose": [0, 0, 0],
+ "discs": [["0.5", "-1.5"], ["2.049038105676658", "1.183012701892219"], ["-1.049038105676658", "1.183012701892219"]],
+ "contact_edges": [0, 1, 2]}
+JSON
+"$ics" plan "$tmp/home-scene.json" --goal 1.5,0.5,1 -o "$tmp/home.json" > /dev/null
+ok '"$ics" view "$tmp/home.json" -o "$tmp/home.html" > /dev/null'
+approach=$(python3 -c 'import json,sys; s=json.load(open(sys.argv[1]))["steps"]; print(next(i for i, x in enumerate(s) if not x.get("approach")))' "$tmp/home.json")
+ok '[ "$approach" -gt 0 ]'
+ok '[[ "$(state "$(dom "$tmp/home.html#step=0")")" == *"data-slice=\"before the cage\""* ]]'
+ok '[[ "$(state "$(dom "$tmp/home.html#step=$((approach - 1))")")" == *"data-slice=\"before the cage\""* ]]'
+ok '[[ "$(state "$(dom "$tmp/home.html#step=$approach")")" == *"data-slice=\"shown\""* ]]'
 # Screenshots: the first and the last step look different; both are real PNGs.
 (cd "$tmp" && browser --window-size=1280,800 --screenshot="$tmp/first.png" "file://$tmp/v.html#step=0" > /dev/null)
 (cd "$tmp" && browser --window-size=1280,800 --screenshot="$tmp/last.png" "file://$tmp/v.html#step=$steps" > /dev/null)

@@ -40,6 +40,10 @@ const errors = [];
 window.addEventListener("error", e => { errors.push(String(e.message)); showErrors(); });
 function showErrors() { const el = document.getElementById("errors"); if (el) el.textContent = errors.join("\n"); }
 const F = DATA.frames, N = F.length - 1, R = DATA.radius, poly = DATA.polygon;
+// The frame where the approach moves end: before it the discs do not cage the object, and the
+// three lines' triangle is no cage slice (it was drawn as one, a large triangle around the
+// object, from the discs' home positions).
+const CAGED_FROM = (() => { let a = 0; while (a < N && F[a + 1].approach) a++; return a; })();
 const col = ["#d62728", "#2ca02c", "#1f77b4"];
 const verdictColour = {certified: "#1a7f37", critical: "#b35900", undecided: "#6e40c9", refuted: "#cf222e"};
 // Inward unit normals and offsets of the contacted edges (object frame): n . y >= c inside.
@@ -128,10 +132,12 @@ function draw() {
   g += '<polygon points="' + pts(place(F[N].pose)) + '" style="fill:none;stroke:#1a7f37;stroke-width:1.5;stroke-dasharray:7,4"/>';
   g += '<polygon points="' + pts(place(st.pose)) + '" style="fill:#f2e6c9;stroke:#8a6d3b;stroke-width:1.5"/>';
   // On top of the object (it usually lies inside it), translucent.
-  if (document.getElementById("showSlice").checked) {
+  let sliceShown = false;
+  if (document.getElementById("showSlice").checked && t >= CAGED_FROM) {
     // T(theta) holds the frame's origin; shifted by R(theta) c it holds the centroid.
     const T = slice(st.discs, st.pose[2]), c0 = centroid([0, 0, st.pose[2]]);
     if (T) g += '<polygon points="' + pts(T.map(v => [v[0] + c0[0], v[1] + c0[1]])) + '" style="fill:#6f42c1;fill-opacity:0.25;stroke:#6f42c1;stroke-width:1"/>';
+    sliceShown = !!T;
   }
   const cp = centroid(st.pose);
   g += '<path d="M' + (X(cp[0]) - 5) + ',' + Y(cp[1]) + 'h10M' + X(cp[0]) + ',' + (Y(cp[1]) - 5) + 'v10" style="stroke:#8a6d3b"/>';
@@ -169,6 +175,7 @@ function draw() {
   s.dataset.centroid = centroid(st.pose).map(v => String(v)).join(",");  // the "+" drawn (tests read it)
   s.dataset.verdict = DATA.verdict || "not certified";
   s.dataset.errors = String(errors.length);
+  s.dataset.slice = sliceShown ? "shown" : t < CAGED_FROM ? "before the cage" : "none";
   const sc = document.getElementById("scrub"); if (Number(sc.value) !== i) sc.value = String(i);
   document.getElementById("play").textContent = playing ? "pause" : "play";
   const rows = document.querySelectorAll("#steps tr[data-k]");
@@ -338,7 +345,7 @@ speed <select id="speed"><option value="0.5">0.5x</option><option value="1" sele
 <div class="info"><b id="where"></b>: <span id="label"></span></div>
 <div class="info" id="pose"></div>
 <div id="main"><div><svg id="view" width="760" height="560" role="img" aria-label="the plan at the current step"></svg>
-<div class="legend"><span style="color:#8a6d3b">&#9632; object (+ its centroid, and the centroid's path)</span><span style="color:#777">&#9633; start (dotted)</span><span style="color:#1a7f37">&#9633; end of the plan (dashed)</span><span style="color:#6f42c1">&#9632; cage slice T(theta): where the centroid may be at this orientation</span></div>
+<div class="legend"><span style="color:#8a6d3b">&#9632; object (+ its centroid, and the centroid's path)</span><span style="color:#777">&#9633; start (dotted)</span><span style="color:#1a7f37">&#9633; end of the plan (dashed)</span><span style="color:#6f42c1">&#9632; cage slice T(theta): where the centroid may be at this orientation (once the approach moves end)</span></div>
 <div class="info"><span id="radius"></span>; pointer at <span id="mouse">-</span>. Keys: space play/pause, arrows step, Home/End.</div></div>
 <div id="side"><table id="steps"></table></div></div>
 <div id="state" hidden></div><div id="errors"></div>
