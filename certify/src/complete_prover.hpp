@@ -518,6 +518,9 @@ class Prover {
   /// between them at s0 (one component). Without this a move that squeezes the object (its hole
   /// shrinks to nothing: a disc would have to pass through it) has jammed slab ends and meeting
   /// pairs, and would pass.
+  /// Pieces (fractions of the move) shorter than this try the object's own part's middle as a
+  /// new witness (hole_persists).
+  static constexpr double kOwnPartAfter = 1e-6;
   bool hole_persists(const Motion& m, const Slab& slab, double& w, double s0, double s1) {
     if (!slab.whole) {
       // The witness as an orientation of the slab (it never leaves the object's component).
@@ -526,13 +529,30 @@ class Prover {
       if (w < slab.a) return false;
     }
     if (hole_on(m, w, w, s0, s1)) return true;
-    const double w2 = witness_in(scene_at(m, s1), slab, w);
-    if (w2 == w) return false;
-    const double lo = std::min(w, w2), hi = std::max(w, w2);
-    if (!over_arc(lo, hi, [&](double a, double b) { return hole_on(m, a, b, s0, s0); })) return false;
-    if (!hole_on(m, w2, w2, s0, s1)) return false;
-    w = w2;
-    return true;
+    // A new witness w2, linked to w by the hole on the arc between them at s0, its own hole proven
+    // over the piece.
+    auto moves_to = [&](double w2) {
+      if (w2 == w) return false;
+      const double lo = std::min(w, w2), hi = std::max(w, w2);
+      if (!over_arc(lo, hi, [&](double a, double b) { return hole_on(m, a, b, s0, s0); })) return false;
+      if (!hole_on(m, w2, w2, s0, s1)) return false;
+      w = w2;
+      return true;
+    };
+    if (moves_to(witness_in(scene_at(m, s1), slab, w))) return true;
+    // Else, once the pieces are shorter than 1e-6 of the move (the proposal above holds in most
+    // steps on longer pieces and is the better witness there: the middle below cost a nonagon's
+    // closing move 55% more boxes), the middle of the kernel's hole around w at s0, where w is
+    // (the object's own part): the largest margin in the slab can be another part's. A closing
+    // move shrank the object's hole from [-0.06, 0.39] to a point at 0.166 while a deeper part
+    // [0.70, 1.44] lived on in the slab; from s = 0.4625, where the hole left the witness 0,
+    // every new witness was proposed in the other part, the arc between was jammed, and the step
+    // was `undecided`.
+    if (!(s1 - s0 < kOwnPartAfter)) return false;
+    const k::CompleteCage h = k::hole_interval(scene_at(m, s0), w);
+    if (!h.caged() || h.whole_circle) return false;
+    const double mid = 0.5 * (h.lo + h.hi);
+    return (slab.whole || (slab.a <= mid && mid <= slab.b)) && moves_to(mid);
   }
 
   /// (J) and (M) for the slab on [s0, s1].

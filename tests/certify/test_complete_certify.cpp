@@ -1371,3 +1371,39 @@ TEST_CASE("regression: new slabs were proposed around a deeper hole that is not 
     CHECK(fp.first_failure() == -1);
   }
 }
+
+TEST_CASE("regression: a closing move's new witnesses were proposed in a deeper part of the slab, not in the "
+          "object's shrinking hole",
+          "[certify][complete][regression]") {
+  // scripts/user_scenes.py --random 12 --seed 9084 --criterion complete, random-4: a 10-gon, r = 0,
+  // discs at home positions. Step 10 (rotate: close disc 2) shrinks the object's hole from
+  // [-0.06, 0.39] to a point at 0.166 while another, deeper part [0.70, 1.44] lives on in the slab
+  // [-0.28, 1.73]. At s = 0.4625 the hole leaves the witness 0; every new witness was proposed at
+  // the slab's largest jam margin (1.06, in the other part), the arc between was jammed, and the
+  // step was `undecided` (the paper's plan was written). Now, on pieces shorter than 1e-6 of the
+  // move, the middle of the kernel's hole around the witness at the piece's start is tried too.
+  const io::PlanSpec plan = io::load_plan(std::string(ICS_TEST_CASES) +
+                                          "/decagon-complete-plan-closing-hole-leaves-witness-beside-deeper-part.json");
+  REQUIRE(plan.steps.size() == 38);
+  const certify::Report rep = certify::certify_plan(plan);
+  CHECK(rep.verdict == Verdict::Certified);
+  REQUIRE(rep.steps.size() == 38);
+  CHECK(rep.steps[10].verdict == Verdict::Certified);
+  // The jam margins on a grid (no walk, no proof) show the two parts at s = 0.4625 of step 10.
+  const kernel::Scene before = scene_before_step(plan, 10), after = scene_before_step(plan, 11);
+  kernel::Scene at = before;
+  at.discs[2] = before.discs[2] + 0.4625 * (after.discs[2] - before.discs[2]);
+  const kernel::CompleteSlices sl(at);
+  auto largest = [&](double lo, double hi) {
+    double best = -INFINITY;
+    for (int i = 0; i <= 4000; ++i) best = std::max(best, sl.jam_margin(lo + (hi - lo) * i / 4000));
+    return best;
+  };
+  CHECK(largest(0.05, 0.30) > 0);   // the object's part
+  CHECK(largest(0.40, 0.60) < 0);   // jammed between
+  CHECK(largest(0.80, 1.30) > largest(0.05, 0.30));  // the deeper part
+  // The kernel's floating-point walk finds every step caged too.
+  const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
+  CHECK(fp.start_caged);
+  CHECK(fp.first_failure() == -1);
+}
