@@ -112,6 +112,13 @@ oracle::PathCheck sampled_path(const kernel::Scene& at, const certify::Witness& 
   return oracle::check_path(at, path, 1e-3 * kernel::diameter(at.polygon));
 }
 
+/// The kernel's floating-point walk (no code shared with the box certificates) finds the plan
+/// caged from its start through every step: the independent check of a plan certified exactly.
+void check_kernel_walk_cages(const io::PlanSpec& plan) {
+  const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
+  CHECK(fp.start_caged);
+  CHECK(fp.first_failure() == -1);
+}
 }  // namespace
 
 TEST_CASE("complete bracket holds the exact ICS MaxICS where the criteria agree (unit triangle, midpoints), after exact similarities",
@@ -1315,9 +1322,7 @@ TEST_CASE("regression: a slab reached past a pair about to part because the band
   CHECK(rep.steps[1].verdict == Verdict::Certified);
   // The kernel's floating-point walk (no code shared with the box certificates) finds every step
   // caged too.
-  const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
-  CHECK(fp.start_caged);
-  CHECK(fp.first_failure() == -1);
+  check_kernel_walk_cages(plan);
 }
 
 TEST_CASE("regression: a release from a grasp 1e-9 diameters short of immobilization crept to where the hole left "
@@ -1366,9 +1371,7 @@ TEST_CASE("regression: new slabs were proposed around a deeper hole that is not 
     CHECK(rep.verdict == Verdict::Certified);
     // The kernel's floating-point walk (no code shared with the box certificates) finds every
     // step caged too.
-    const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
-    CHECK(fp.start_caged);
-    CHECK(fp.first_failure() == -1);
+    check_kernel_walk_cages(plan);
   }
 }
 
@@ -1403,7 +1406,5 @@ TEST_CASE("regression: a closing move's new witnesses were proposed in a deeper 
   CHECK(largest(0.40, 0.60) < 0);   // jammed between
   CHECK(largest(0.80, 1.30) > largest(0.05, 0.30));  // the deeper part
   // The kernel's floating-point walk finds every step caged too.
-  const planner::FpPlanCheck fp = planner::check_plan_fp(plan);
-  CHECK(fp.start_caged);
-  CHECK(fp.first_failure() == -1);
+  check_kernel_walk_cages(plan);
 }
